@@ -1,0 +1,38 @@
+"""The interface every backend implements."""
+
+from __future__ import annotations
+
+from typing import Protocol
+
+import numpy as np
+
+from glfixed.frame import Frame
+
+
+class Backend(Protocol):
+    """Executes frames into an offscreen (or window) framebuffer.
+
+    Pixel arrays are in GL order: row 0 is the bottom row of the image.
+    """
+
+    name: str
+    width: int
+    height: int
+
+    def execute(self, frame: Frame) -> None:
+        """Run the frame's commands, in order, on the framebuffer."""
+
+    def read_color(self) -> np.ndarray:
+        """The colour buffer as (height, width, 4) uint8, row 0 at the bottom."""
+
+    def read_depth(self) -> np.ndarray:
+        """The depth buffer as (height, width) float32 in [0, 1], row 0 at the bottom."""
+
+    def resize(self, width: int, height: int) -> None:
+        """Reallocate the framebuffer (contents become undefined)."""
+
+    def info(self) -> dict[str, str]:
+        """GL_VENDOR, GL_RENDERER and GL_VERSION strings of what renders."""
+
+    def release(self) -> None:
+        """Free every resource; the backend is unusable afterwards."""

@@ -1,0 +1,153 @@
+"""Enables, raster and per-fragment state, queries, errors and strings."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from glfixed.constants import *  # noqa: F403
+from glfixed.errors import GLError
+from glfixed.gl._current import current_context, gl_command, outside_begin_end, tracker
+from glfixed.tracker import defaults
+
+
+@gl_command
+def glEnable(cap: int) -> None:
+    tracker().enable(cap, True)
+
+
+@gl_command
+def glDisable(cap: int) -> None:
+    tracker().enable(cap, False)
+
+
+@outside_begin_end
+def glIsEnabled(cap: int) -> bool:
+    return tracker().is_enabled(cap)
+
+
+@gl_command
+def glShadeModel(mode: int) -> None:
+    """GL_FLAT, GL_SMOOTH, or glfixed's GL_PER_FRAGMENT_GLFIXED (Phong shading)."""
+    tracker().set_shade_model(mode)
+
+
+@gl_command
+def glCullFace(mode: int) -> None:
+    tracker().set_raster(GL_CULL_FACE_MODE, mode, defaults.FACES)
+
+
+@gl_command
+def glFrontFace(mode: int) -> None:
+    tracker().set_raster(GL_FRONT_FACE, mode, (GL_CW, GL_CCW))
+
+
+@gl_command
+def glDepthFunc(func: int) -> None:
+    tracker().set_raster(GL_DEPTH_FUNC, func, defaults.DEPTH_FUNCS)
+
+
+@gl_command
+def glDepthMask(flag: bool) -> None:
+    tracker().set_raster(GL_DEPTH_WRITEMASK, bool(flag))
+
+
+@gl_command
+def glBlendFunc(sfactor: int, dfactor: int) -> None:
+    t = tracker()
+    t.check_outside_begin_end("glBlendFunc")
+    if sfactor not in defaults.BLEND_FACTORS or dfactor not in defaults.BLEND_FACTORS or dfactor == GL_SRC_ALPHA_SATURATE:
+        raise GLError(GL_INVALID_ENUM, "glBlendFunc: unknown factor")
+    t.set_raster(GL_BLEND_SRC, sfactor)
+    t.set_raster(GL_BLEND_DST, dfactor)
+
+
+@gl_command
+def glPointSize(size: float) -> None:
+    tracker().set_point_size(size)
+
+
+@gl_command
+def glLineWidth(width: float) -> None:
+    tracker().set_line_width(width)
+
+
+@gl_command
+def glPolygonMode(face: int, mode: int) -> None:
+    tracker().set_polygon_mode(face, mode)
+
+
+@gl_command
+def glViewport(x: int, y: int, width: int, height: int) -> None:
+    tracker().set_viewport(x, y, width, height)
+
+
+@gl_command
+def glPixelStorei(pname: int, param: int) -> None:
+    tracker().set_pixel_store(pname, int(param))
+
+
+glPixelStoref = glPixelStorei
+
+
+@gl_command
+def glHint(target: int, mode: int) -> None:
+    """Accepted for compatibility; hints do not change glfixed's output."""
+    tracker().check_outside_begin_end("glHint")
+
+
+# -- queries ------------------------------------------------------------------
+@outside_begin_end
+def glGetFloatv(pname: int):
+    """A matrix comes back as a 4x4 array in GL's memory layout (row i = column i), like PyOpenGL."""
+    values = np.array(tracker().get(pname), dtype=np.float32)
+    if values.size == 16:
+        return values.reshape(4, 4)
+    return values if values.size > 1 else float(values[0])
+
+
+glGetDoublev = glGetFloatv
+
+
+@outside_begin_end
+def glGetIntegerv(pname: int):
+    values = np.array(tracker().get(pname), dtype=np.float64)
+    ints = np.round(values).astype(np.int64)
+    if pname in (GL_COLOR_CLEAR_VALUE, GL_CURRENT_COLOR, GL_LIGHT_MODEL_AMBIENT):
+        # colours map to the full integer range (GL 2.1 section 6.1.2)
+        ints = np.round(values * (2**31 - 1)).astype(np.int64)
+    return ints if ints.size > 1 else int(ints[0])
+
+
+@outside_begin_end
+def glGetBooleanv(pname: int):
+    values = np.array(tracker().get(pname), dtype=np.float64) != 0
+    return values if values.size > 1 else bool(values[0])
+
+
+def glGetError() -> int:
+    """Return and clear the first error recorded since the last call."""
+    return tracker().get_error()
+
+
+@outside_begin_end
+def glGetString(name: int) -> bytes:
+    info = current_context().info()
+    strings = {
+        GL_VENDOR: info.get("GL_VENDOR", "glfixed"),
+        GL_RENDERER: f"glfixed ({current_context().backend_name}) on {info.get('GL_RENDERER', 'numpy')}",
+        GL_VERSION: "2.1 glfixed",
+        GL_EXTENSIONS: "GL_glfixed_per_fragment GL_glfixed_specular_model GL_glfixed_bump_map",
+    }
+    if name not in strings:
+        raise GLError(GL_INVALID_ENUM, f"glGetString: {int(name):#x}")
+    return strings[name].encode()
+
+
+@outside_begin_end
+def glFlush() -> None:
+    current_context().flush()
+
+
+@outside_begin_end
+def glFinish() -> None:
+    current_context().flush()

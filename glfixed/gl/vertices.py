@@ -1,0 +1,203 @@
+"""Vertex input: glBegin/glEnd, glVertex/glNormal/glColor/glTexCoord and client arrays.
+
+The per-vertex commands are the hot path of immediate mode: they skip the
+error wrapper (GL defines no error for them) and go straight to the tracker.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from glfixed.constants import *  # noqa: F403
+from glfixed.errors import GLError
+from glfixed.gl import _current
+from glfixed.gl._current import gl_command, outside_begin_end, tracker
+from glfixed.tracker.vertices import Vertices
+
+
+def _vertices() -> Vertices:
+    return tracker().vertices
+
+
+@gl_command
+def glBegin(mode: int) -> None:
+    tracker().begin(mode)
+
+
+@gl_command
+def glEnd() -> None:
+    tracker().end()
+
+
+def _vertex(x, y, z=0.0, w=1.0) -> None:
+    _vertices().vertex(float(x), float(y), float(z), float(w))
+
+
+def _vertexv(v) -> None:
+    _vertex(*tuple(v))
+
+
+def _normal(x, y, z) -> None:
+    _vertices().normal = (float(x), float(y), float(z))
+
+
+def _normalv(v) -> None:
+    _normal(*tuple(v))
+
+
+def _color(r, g, b, a=1.0) -> None:
+    _vertices().color = (float(r), float(g), float(b), float(a))
+
+
+def _colorv(v) -> None:
+    _color(*tuple(v))
+
+
+def _color_ub(r, g, b, a=255) -> None:
+    _vertices().color = (r / 255.0, g / 255.0, b / 255.0, a / 255.0)
+
+
+def _color_ubv(v) -> None:
+    _color_ub(*tuple(v))
+
+
+def _texcoord(s, t=0.0, r=0.0, q=1.0) -> None:
+    _vertices().texcoord = (float(s), float(t), float(r), float(q))
+
+
+def _texcoordv(v) -> None:
+    _texcoord(*tuple(v))
+
+
+def _named(fn, name: str, doc: str):
+    def command(*args):
+        return fn(*args)
+
+    command.__name__ = command.__qualname__ = name
+    command.__doc__ = doc
+    return command
+
+
+_exports: dict[str, object] = {}
+for _suffix in ("f", "d", "i", "s"):
+    for _n in (2, 3, 4):
+        _exports[f"glVertex{_n}{_suffix}"] = _named(_vertex, f"glVertex{_n}{_suffix}", "Emit a vertex (inside glBegin/glEnd).")
+        _exports[f"glVertex{_n}{_suffix}v"] = _named(_vertexv, f"glVertex{_n}{_suffix}v", "Emit a vertex from a sequence.")
+    _exports[f"glNormal3{_suffix}"] = _named(_normal, f"glNormal3{_suffix}", "Set the current normal.")
+    _exports[f"glNormal3{_suffix}v"] = _named(_normalv, f"glNormal3{_suffix}v", "Set the current normal from a sequence.")
+    for _n in (1, 2, 3, 4):
+        _exports[f"glTexCoord{_n}{_suffix}"] = _named(_texcoord, f"glTexCoord{_n}{_suffix}", "Set the current texture coordinates.")
+        _exports[f"glTexCoord{_n}{_suffix}v"] = _named(_texcoordv, f"glTexCoord{_n}{_suffix}v", "Set the current texture coordinates from a sequence.")
+for _suffix in ("f", "d"):
+    for _n in (3, 4):
+        _exports[f"glColor{_n}{_suffix}"] = _named(_color, f"glColor{_n}{_suffix}", "Set the current colour.")
+        _exports[f"glColor{_n}{_suffix}v"] = _named(_colorv, f"glColor{_n}{_suffix}v", "Set the current colour from a sequence.")
+for _n in (3, 4):
+    _exports[f"glColor{_n}ub"] = _named(_color_ub, f"glColor{_n}ub", "Set the current colour from bytes (0-255).")
+    _exports[f"glColor{_n}ubv"] = _named(_color_ubv, f"glColor{_n}ubv", "Set the current colour from a sequence of bytes.")
+globals().update(_exports)
+
+
+# the forms textbook code calls most, written out to skip a wrapper call
+def glVertex3f(x: float, y: float, z: float) -> None:
+    tracker().vertices.vertex(float(x), float(y), float(z), 1.0)
+
+
+def glVertex2f(x: float, y: float) -> None:
+    tracker().vertices.vertex(float(x), float(y), 0.0, 1.0)
+
+
+def glNormal3f(x: float, y: float, z: float) -> None:
+    tracker().vertices.normal = (float(x), float(y), float(z))
+
+
+def glColor3f(r: float, g: float, b: float) -> None:
+    tracker().vertices.color = (float(r), float(g), float(b), 1.0)
+
+
+def glTexCoord2f(s: float, t: float) -> None:
+    tracker().vertices.texcoord = (float(s), float(t), 0.0, 1.0)
+
+
+# -- client arrays -------------------------------------------------------------------
+@outside_begin_end
+def glVertexPointer(size: int, type: int, stride: int, pointer) -> None:
+    _vertices().set_pointer(GL_VERTEX_ARRAY, size, type, stride, pointer)
+
+
+@outside_begin_end
+def glNormalPointer(type: int, stride: int, pointer) -> None:
+    _vertices().set_pointer(GL_NORMAL_ARRAY, 3, type, stride, pointer)
+
+
+@outside_begin_end
+def glColorPointer(size: int, type: int, stride: int, pointer) -> None:
+    _vertices().set_pointer(GL_COLOR_ARRAY, size, type, stride, pointer)
+
+
+@outside_begin_end
+def glTexCoordPointer(size: int, type: int, stride: int, pointer) -> None:
+    _vertices().set_pointer(GL_TEXTURE_COORD_ARRAY, size, type, stride, pointer)
+
+
+def _float_pointer(array: int, values, default_size: int | None = None) -> None:
+    a = np.ascontiguousarray(values, dtype=np.float32)
+    size = a.shape[-1] if a.ndim > 1 else (default_size or 1)
+    _vertices().set_pointer(array, size, GL_FLOAT, 0, a)
+
+
+@outside_begin_end
+def glVertexPointerf(pointer) -> None:
+    """PyOpenGL's convenience form: the size is the array's last dimension."""
+    _float_pointer(GL_VERTEX_ARRAY, pointer)
+
+
+@outside_begin_end
+def glNormalPointerf(pointer) -> None:
+    _float_pointer(GL_NORMAL_ARRAY, pointer, 3)
+
+
+@outside_begin_end
+def glColorPointerf(pointer) -> None:
+    _float_pointer(GL_COLOR_ARRAY, pointer)
+
+
+@outside_begin_end
+def glTexCoordPointerf(pointer) -> None:
+    _float_pointer(GL_TEXTURE_COORD_ARRAY, pointer)
+
+
+glVertexPointerd, glNormalPointerd, glColorPointerd, glTexCoordPointerd = (
+    glVertexPointerf, glNormalPointerf, glColorPointerf, glTexCoordPointerf)
+
+
+@outside_begin_end
+def glEnableClientState(array: int) -> None:
+    _vertices().enable_array(array, True)
+
+
+@outside_begin_end
+def glDisableClientState(array: int) -> None:
+    _vertices().enable_array(array, False)
+
+
+@gl_command
+def glDrawArrays(mode: int, first: int, count: int) -> None:
+    if count < 0 or first < 0:
+        tracker().check_outside_begin_end("glDrawArrays")
+        raise GLError(GL_INVALID_VALUE, "glDrawArrays: negative first or count")
+    tracker().draw_client_arrays(mode, np.arange(first, first + count, dtype=np.int64))
+
+
+@gl_command
+def glDrawElements(mode: int, count: int, type: int, indices) -> None:
+    t = tracker()
+    t.check_outside_begin_end("glDrawElements")
+    if count < 0:
+        raise GLError(GL_INVALID_VALUE, "glDrawElements: negative count")
+    Vertices.check_index_type(type)
+    t.draw_client_arrays(mode, Vertices.index_array(indices, type, count))
+
+
+__all__ = [name for name in dir() if name.startswith("gl")]
+del _current

@@ -1,0 +1,212 @@
+"""The one table of GL defaults, limits and valid ranges (GL 2.1 state tables).
+
+Everything else (the tracker, the scene API, ``glGet*``) reads from here.
+"""
+
+from __future__ import annotations
+
+from glfixed.constants import *  # noqa: F403
+
+MAX_LIGHTS = 8
+MAX_MODELVIEW_STACK_DEPTH = 32
+MAX_PROJECTION_STACK_DEPTH = 32  # Mesa's value (GL's minimum is 2)
+MAX_TEXTURE_STACK_DEPTH = 10
+MAX_TEXTURE_SIZE = 8192
+MAX_TEXTURE_LEVELS = 14  # levels 0..13 for MAX_TEXTURE_SIZE = 8192
+MAX_VIEWPORT_DIMS = (16384, 16384)
+
+
+def light_defaults(index: int) -> dict[int, tuple[float, ...]]:
+    """GL's initial parameters of light ``index`` (Table 7-1 of the textbook)."""
+    bright = (1.0, 1.0, 1.0, 1.0) if index == 0 else (0.0, 0.0, 0.0, 1.0)
+    return {
+        GL_AMBIENT: (0.0, 0.0, 0.0, 1.0),
+        GL_DIFFUSE: bright,
+        GL_SPECULAR: bright,
+        GL_POSITION: (0.0, 0.0, 1.0, 0.0),
+        GL_SPOT_DIRECTION: (0.0, 0.0, -1.0),
+        GL_SPOT_EXPONENT: (0.0,),
+        GL_SPOT_CUTOFF: (180.0,),
+        GL_CONSTANT_ATTENUATION: (1.0,),
+        GL_LINEAR_ATTENUATION: (0.0,),
+        GL_QUADRATIC_ATTENUATION: (0.0,),
+    }
+
+
+#: number of values each glLight parameter takes
+LIGHT_PARAM_SIZE = {
+    GL_AMBIENT: 4,
+    GL_DIFFUSE: 4,
+    GL_SPECULAR: 4,
+    GL_POSITION: 4,
+    GL_SPOT_DIRECTION: 3,
+    GL_SPOT_EXPONENT: 1,
+    GL_SPOT_CUTOFF: 1,
+    GL_CONSTANT_ATTENUATION: 1,
+    GL_LINEAR_ATTENUATION: 1,
+    GL_QUADRATIC_ATTENUATION: 1,
+}
+
+MATERIAL_DEFAULTS: dict[int, tuple[float, ...]] = {
+    GL_AMBIENT: (0.2, 0.2, 0.2, 1.0),
+    GL_DIFFUSE: (0.8, 0.8, 0.8, 1.0),
+    GL_SPECULAR: (0.0, 0.0, 0.0, 1.0),
+    GL_EMISSION: (0.0, 0.0, 0.0, 1.0),
+    GL_SHININESS: (0.0,),
+}
+
+MATERIAL_PARAM_SIZE = {
+    GL_AMBIENT: 4,
+    GL_DIFFUSE: 4,
+    GL_SPECULAR: 4,
+    GL_EMISSION: 4,
+    GL_SHININESS: 1,
+    GL_AMBIENT_AND_DIFFUSE: 4,
+    GL_COLOR_INDEXES: 3,
+}
+
+LIGHT_MODEL_DEFAULTS: dict[int, tuple[float, ...]] = {
+    GL_LIGHT_MODEL_AMBIENT: (0.2, 0.2, 0.2, 1.0),
+    GL_LIGHT_MODEL_LOCAL_VIEWER: (0.0,),
+    GL_LIGHT_MODEL_TWO_SIDE: (0.0,),
+    GL_LIGHT_MODEL_COLOR_CONTROL: (float(GL_SINGLE_COLOR),),
+    GL_LIGHT_MODEL_SPECULAR_GLFIXED: (float(GL_BLINN_GLFIXED),),
+}
+
+LIGHT_MODEL_PARAM_SIZE = {k: len(v) for k, v in LIGHT_MODEL_DEFAULTS.items()}
+
+FACES = (GL_FRONT, GL_BACK, GL_FRONT_AND_BACK)
+COLOR_MATERIAL_MODES = (GL_EMISSION, GL_AMBIENT, GL_DIFFUSE, GL_SPECULAR, GL_AMBIENT_AND_DIFFUSE)
+SHADE_MODELS = (GL_FLAT, GL_SMOOTH, GL_PER_FRAGMENT_GLFIXED)
+SPECULAR_MODELS = (GL_BLINN_GLFIXED, GL_PHONG_REFLECTION_GLFIXED)
+COLOR_CONTROLS = (GL_SINGLE_COLOR, GL_SEPARATE_SPECULAR_COLOR)
+DEPTH_FUNCS = (GL_NEVER, GL_LESS, GL_EQUAL, GL_LEQUAL, GL_GREATER, GL_NOTEQUAL, GL_GEQUAL, GL_ALWAYS)
+BLEND_FACTORS = (
+    GL_ZERO, GL_ONE, GL_SRC_COLOR, GL_ONE_MINUS_SRC_COLOR, GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA,
+    GL_DST_ALPHA, GL_ONE_MINUS_DST_ALPHA, GL_DST_COLOR, GL_ONE_MINUS_DST_COLOR, GL_SRC_ALPHA_SATURATE,
+)
+
+#: ranges: (low, high) inclusive; SPOT_CUTOFF also accepts exactly 180
+SPOT_EXPONENT_RANGE = (0.0, 128.0)
+SPOT_CUTOFF_RANGE = (0.0, 90.0)
+SHININESS_RANGE = (0.0, 128.0)
+
+#: capabilities glEnable/glDisable/glIsEnabled accept, with their initial value
+CAPABILITIES: dict[int, bool] = {
+    GL_LIGHTING: False,
+    **{GL_LIGHT0 + i: False for i in range(MAX_LIGHTS)},
+    GL_COLOR_MATERIAL: False,
+    GL_NORMALIZE: False,
+    GL_RESCALE_NORMAL: False,
+    GL_CULL_FACE: False,
+    GL_DEPTH_TEST: False,
+    GL_BLEND: False,
+    GL_TEXTURE_1D: False,
+    GL_TEXTURE_2D: False,
+    GL_TEXTURE_GEN_S: False,
+    GL_TEXTURE_GEN_T: False,
+    GL_TEXTURE_GEN_R: False,
+    GL_TEXTURE_GEN_Q: False,
+    GL_BUMP_MAP_GLFIXED: False,
+    # accepted and recorded, no effect on rendering in glfixed (documented)
+    GL_DITHER: True,
+    GL_POINT_SMOOTH: False,
+    GL_LINE_SMOOTH: False,
+    GL_POLYGON_SMOOTH: False,
+    GL_LINE_STIPPLE: False,
+    GL_POLYGON_STIPPLE: False,
+    GL_POLYGON_OFFSET_FILL: False,
+    GL_ALPHA_TEST: False,
+    GL_FOG: False,
+    GL_SCISSOR_TEST: False,
+    GL_STENCIL_TEST: False,
+    GL_MULTISAMPLE: True,
+    GL_AUTO_NORMAL: False,
+}
+
+#: capabilities that are recorded but do not change the image (README says so)
+INERT_CAPABILITIES = frozenset(
+    {
+        GL_DITHER, GL_POINT_SMOOTH, GL_LINE_SMOOTH, GL_POLYGON_SMOOTH, GL_LINE_STIPPLE,
+        GL_POLYGON_STIPPLE, GL_POLYGON_OFFSET_FILL, GL_ALPHA_TEST, GL_FOG, GL_SCISSOR_TEST,
+        GL_STENCIL_TEST, GL_MULTISAMPLE, GL_AUTO_NORMAL,
+    }
+)
+
+RASTER_DEFAULTS = {
+    GL_SHADE_MODEL: GL_SMOOTH,
+    GL_CULL_FACE_MODE: GL_BACK,
+    GL_FRONT_FACE: GL_CCW,
+    GL_DEPTH_FUNC: GL_LESS,
+    GL_DEPTH_WRITEMASK: True,
+    GL_BLEND_SRC: GL_ONE,
+    GL_BLEND_DST: GL_ZERO,
+    GL_POINT_SIZE: 1.0,
+    GL_LINE_WIDTH: 1.0,
+    GL_COLOR_MATERIAL_FACE: GL_FRONT_AND_BACK,
+    GL_COLOR_MATERIAL_PARAMETER: GL_AMBIENT_AND_DIFFUSE,
+    GL_COLOR_CLEAR_VALUE: (0.0, 0.0, 0.0, 0.0),
+    GL_DEPTH_CLEAR_VALUE: 1.0,
+    GL_MATRIX_MODE: GL_MODELVIEW,
+    GL_PACK_ALIGNMENT: 4,
+    GL_UNPACK_ALIGNMENT: 4,
+    GL_PACK_ROW_LENGTH: 0,
+    GL_UNPACK_ROW_LENGTH: 0,
+    GL_UNPACK_SKIP_ROWS: 0,
+    GL_UNPACK_SKIP_PIXELS: 0,
+    GL_PACK_SKIP_ROWS: 0,
+    GL_PACK_SKIP_PIXELS: 0,
+}
+
+CURRENT_DEFAULTS = {
+    GL_CURRENT_COLOR: (1.0, 1.0, 1.0, 1.0),
+    GL_CURRENT_NORMAL: (0.0, 0.0, 1.0),
+    GL_CURRENT_TEXTURE_COORDS: (0.0, 0.0, 0.0, 1.0),
+}
+
+# Texturing (GL 2.1 tables 6.20-6.23)
+TEXTURE_PARAMETER_DEFAULTS: dict[int, object] = {
+    GL_TEXTURE_WRAP_S: GL_REPEAT,
+    GL_TEXTURE_WRAP_T: GL_REPEAT,
+    GL_TEXTURE_MIN_FILTER: GL_NEAREST_MIPMAP_LINEAR,
+    GL_TEXTURE_MAG_FILTER: GL_LINEAR,
+    GL_TEXTURE_BORDER_COLOR: (0.0, 0.0, 0.0, 0.0),
+    GL_TEXTURE_BASE_LEVEL: 0,
+    GL_TEXTURE_MAX_LEVEL: 1000,
+    GL_GENERATE_MIPMAP: False,
+}
+WRAP_MODES = (GL_REPEAT, GL_CLAMP, GL_CLAMP_TO_EDGE, GL_MIRRORED_REPEAT, GL_CLAMP_TO_BORDER)
+MAG_FILTERS = (GL_NEAREST, GL_LINEAR)
+MIN_FILTERS = (
+    GL_NEAREST, GL_LINEAR, GL_NEAREST_MIPMAP_NEAREST, GL_LINEAR_MIPMAP_NEAREST,
+    GL_NEAREST_MIPMAP_LINEAR, GL_LINEAR_MIPMAP_LINEAR,
+)
+TEXTURE_ENV_DEFAULTS: dict[int, object] = {
+    GL_TEXTURE_ENV_MODE: GL_MODULATE,
+    GL_TEXTURE_ENV_COLOR: (0.0, 0.0, 0.0, 0.0),
+}
+TEXTURE_ENV_MODES = (GL_MODULATE, GL_DECAL, GL_REPLACE, GL_BLEND, GL_ADD)
+TEXGEN_MODES = (GL_OBJECT_LINEAR, GL_EYE_LINEAR, GL_SPHERE_MAP)
+
+
+def texgen_defaults(coord: int) -> dict[int, object]:
+    """GL's initial texgen state of coordinate ``coord`` (GL_S .. GL_Q)."""
+    plane = {GL_S: (1.0, 0.0, 0.0, 0.0), GL_T: (0.0, 1.0, 0.0, 0.0)}.get(coord, (0.0, 0.0, 0.0, 0.0))
+    return {GL_TEXTURE_GEN_MODE: GL_EYE_LINEAR, GL_OBJECT_PLANE: plane, GL_EYE_PLANE: plane}
+
+
+#: internal formats glTexImage accepts, mapped to their base format
+INTERNAL_FORMATS = {
+    GL_RGB: GL_RGB, 3: GL_RGB, GL_RGB8: GL_RGB,
+    GL_RGBA: GL_RGBA, 4: GL_RGBA, GL_RGBA8: GL_RGBA,
+    GL_LUMINANCE: GL_LUMINANCE, 1: GL_LUMINANCE, GL_LUMINANCE8: GL_LUMINANCE,
+    GL_LUMINANCE_ALPHA: GL_LUMINANCE_ALPHA, 2: GL_LUMINANCE_ALPHA, GL_LUMINANCE8_ALPHA8: GL_LUMINANCE_ALPHA,
+    GL_ALPHA: GL_ALPHA, GL_ALPHA8: GL_ALPHA,
+    GL_INTENSITY: GL_INTENSITY, GL_INTENSITY8: GL_INTENSITY,
+}
+#: client pixel formats and their component counts
+PIXEL_FORMATS = {
+    GL_RED: 1, GL_ALPHA: 1, GL_LUMINANCE: 1, GL_LUMINANCE_ALPHA: 2,
+    GL_RGB: 3, GL_BGR: 3, GL_RGBA: 4, GL_BGRA: 4,
+}
+PIXEL_TYPES = (GL_UNSIGNED_BYTE, GL_FLOAT)

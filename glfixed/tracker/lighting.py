@@ -1,0 +1,183 @@
+"""Lights, materials, the light model and colour material: validation and storage.
+
+Every setter validates first and raises :class:`GLError` before it changes
+anything, so an erroneous command leaves the state as it was.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Sequence
+
+import numpy as np
+
+from glfixed.constants import *  # noqa: F403
+from glfixed.errors import GLError
+from glfixed.frame import LightState, MaterialState
+from glfixed.tracker import defaults
+
+_MATERIAL_PROPERTIES = {
+    GL_AMBIENT: (GL_AMBIENT,),
+    GL_DIFFUSE: (GL_DIFFUSE,),
+    GL_SPECULAR: (GL_SPECULAR,),
+    GL_EMISSION: (GL_EMISSION,),
+    GL_SHININESS: (GL_SHININESS,),
+    GL_AMBIENT_AND_DIFFUSE: (GL_AMBIENT, GL_DIFFUSE),
+    GL_COLOR_INDEXES: (),  # colour-index mode only: accepted, no effect
+}
+_FACE_SIDES = {GL_FRONT: (GL_FRONT,), GL_BACK: (GL_BACK,), GL_FRONT_AND_BACK: (GL_FRONT, GL_BACK)}
+
+
+def _values(values: Sequence[float] | float, size: int, scalar: bool, command: str) -> tuple[float, ...]:
+    """The first ``size`` values of a v-form argument, or a scalar form's one value."""
+    if scalar:
+        if size != 1:
+            raise GLError(GL_INVALID_ENUM, f"{command}: this parameter needs the vector form")
+        return (float(values),)  # type: ignore[arg-type]
+    flat = np.asarray(values, dtype=np.float64).reshape(-1)
+    if flat.size < size:
+        raise GLError(GL_INVALID_VALUE, f"{command}: {size} values needed, {flat.size} given")
+    return tuple(float(v) for v in flat[:size])
+
+
+def light_index(light: int) -> int:
+    index = int(light) - GL_LIGHT0
+    if not 0 <= index < defaults.MAX_LIGHTS:
+        raise GLError(GL_INVALID_ENUM, f"not a light: {int(light):#x}")
+    return index
+
+
+class Lighting:
+    """The lighting part of the tracker."""
+
+    def __init__(self, on_change: Callable[[], None]) -> None:
+        self._on_change = on_change
+        self.lights = [defaults.light_defaults(i) for i in range(defaults.MAX_LIGHTS)]
+        self.materials = {side: dict(defaults.MATERIAL_DEFAULTS) for side in (GL_FRONT, GL_BACK)}
+        self.model = dict(defaults.LIGHT_MODEL_DEFAULTS)
+        self.color_material_face = defaults.RASTER_DEFAULTS[GL_COLOR_MATERIAL_FACE]
+        self.color_material_mode = defaults.RASTER_DEFAULTS[GL_COLOR_MATERIAL_PARAMETER]
+
+    # -- lights --------------------------------------------------------------
+    def set_light(self, light: int, pname: int, values, modelview: np.ndarray, scalar: bool = False) -> None:
+        index = light_index(light)
+        if pname not in defaults.LIGHT_PARAM_SIZE:
+            raise GLError(GL_INVALID_ENUM, f"glLight: unknown parameter {int(pname):#x}")
+        v = _values(values, defaults.LIGHT_PARAM_SIZE[pname], scalar, "glLight")
+        if pname == GL_SPOT_EXPONENT and not defaults.SPOT_EXPONENT_RANGE[0] <= v[0] <= defaults.SPOT_EXPONENT_RANGE[1]:
+            raise GLError(GL_INVALID_VALUE, f"GL_SPOT_EXPONENT {v[0]} outside [0, 128]")
+        if pname == GL_SPOT_CUTOFF and not (
+            defaults.SPOT_CUTOFF_RANGE[0] <= v[0] <= defaults.SPOT_CUTOFF_RANGE[1] or v[0] == 180.0
+        ):
+            raise GLError(GL_INVALID_VALUE, f"GL_SPOT_CUTOFF {v[0]} is neither in [0, 90] nor 180")
+        if pname in (GL_CONSTANT_ATTENUATION, GL_LINEAR_ATTENUATION, GL_QUADRATIC_ATTENUATION) and v[0] < 0:
+            raise GLError(GL_INVALID_VALUE, f"attenuation {v[0]} is negative")
+        if any(math.isnan(x) for x in v):
+            raise GLError(GL_INVALID_VALUE, "glLight: NaN")
+        if pname == GL_POSITION:
+            v = tuple(float(x) for x in modelview @ np.array(v))
+        elif pname == GL_SPOT_DIRECTION:
+            v = tuple(float(x) for x in modelview[:3, :3] @ np.array(v))
+        self.lights[index][pname] = v
+        self._on_change()
+
+    def get_light(self, light: int, pname: int) -> tuple[float, ...]:
+        index = light_index(light)
+        if pname not in defaults.LIGHT_PARAM_SIZE:
+            raise GLError(GL_INVALID_ENUM, f"glGetLight: unknown parameter {int(pname):#x}")
+        return self.lights[index][pname]
+
+    # -- materials -------------------------------------------------------------
+    def tracked(self, color_material_enabled: bool) -> set[tuple[int, int]]:
+        """(side, property) pairs that follow the current colour now."""
+        if not color_material_enabled:
+            return set()
+        return {
+            (side, prop)
+            for side in _FACE_SIDES[self.color_material_face]
+            for prop in _MATERIAL_PROPERTIES[self.color_material_mode]
+        }
+
+    def set_material(self, face: int, pname: int, values, tracked: set[tuple[int, int]], scalar: bool = False) -> None:
+        if face not in _FACE_SIDES:
+            raise GLError(GL_INVALID_ENUM, f"glMaterial: not a face: {int(face):#x}")
+        if pname not in _MATERIAL_PROPERTIES:
+            raise GLError(GL_INVALID_ENUM, f"glMaterial: unknown parameter {int(pname):#x}")
+        v = _values(values, defaults.MATERIAL_PARAM_SIZE[pname], scalar, "glMaterial")
+        if pname == GL_SHININESS and not defaults.SHININESS_RANGE[0] <= v[0] <= defaults.SHININESS_RANGE[1]:
+            raise GLError(GL_INVALID_VALUE, f"GL_SHININESS {v[0]} outside [0, 128]")
+        for side in _FACE_SIDES[face]:
+            for prop in _MATERIAL_PROPERTIES[pname]:
+                if (side, prop) not in tracked:  # tracked properties ignore glMaterial (Mesa)
+                    self.materials[side][prop] = v
+        self._on_change()
+
+    def get_material(self, face: int, pname: int, tracked: set[tuple[int, int]], color) -> tuple[float, ...]:
+        if face not in (GL_FRONT, GL_BACK):
+            raise GLError(GL_INVALID_ENUM, f"glGetMaterial: face must be GL_FRONT or GL_BACK, not {int(face):#x}")
+        if pname not in defaults.MATERIAL_DEFAULTS:
+            raise GLError(GL_INVALID_ENUM, f"glGetMaterial: unknown parameter {int(pname):#x}")
+        if (face, pname) in tracked:
+            return tuple(color)
+        return self.materials[face][pname]
+
+    def apply_color(self, tracked: set[tuple[int, int]], color) -> None:
+        """Copy the current colour into the tracked properties (GL does it at each glColor)."""
+        for side, prop in tracked:
+            self.materials[side][prop] = tuple(float(c) for c in color)
+        if tracked:
+            self._on_change()
+
+    def set_color_material(self, face: int, mode: int) -> None:
+        if face not in _FACE_SIDES:
+            raise GLError(GL_INVALID_ENUM, f"glColorMaterial: not a face: {int(face):#x}")
+        if mode not in defaults.COLOR_MATERIAL_MODES:
+            raise GLError(GL_INVALID_ENUM, f"glColorMaterial: not a mode: {int(mode):#x}")
+        self.color_material_face, self.color_material_mode = face, mode
+        self._on_change()
+
+    # -- light model -------------------------------------------------------------
+    def set_light_model(self, pname: int, values, scalar: bool = False) -> None:
+        if pname not in defaults.LIGHT_MODEL_PARAM_SIZE:
+            raise GLError(GL_INVALID_ENUM, f"glLightModel: unknown parameter {int(pname):#x}")
+        v = _values(values, defaults.LIGHT_MODEL_PARAM_SIZE[pname], scalar, "glLightModel")
+        if pname == GL_LIGHT_MODEL_COLOR_CONTROL and int(v[0]) not in defaults.COLOR_CONTROLS:
+            raise GLError(GL_INVALID_ENUM, f"GL_LIGHT_MODEL_COLOR_CONTROL: {v[0]}")
+        if pname == GL_LIGHT_MODEL_SPECULAR_GLFIXED and int(v[0]) not in defaults.SPECULAR_MODELS:
+            raise GLError(GL_INVALID_ENUM, f"GL_LIGHT_MODEL_SPECULAR_GLFIXED: {v[0]}")
+        self.model[pname] = v
+        self._on_change()
+
+    def get_light_model(self, pname: int) -> tuple[float, ...]:
+        if pname not in self.model:
+            raise GLError(GL_INVALID_ENUM, f"unknown light model parameter {int(pname):#x}")
+        return self.model[pname]
+
+    # -- snapshot ------------------------------------------------------------------
+    def light_states(self, enabled: Callable[[int], bool]) -> tuple[LightState, ...]:
+        return tuple(
+            LightState(
+                enabled=enabled(GL_LIGHT0 + i),
+                ambient=p[GL_AMBIENT],
+                diffuse=p[GL_DIFFUSE],
+                specular=p[GL_SPECULAR],
+                position=p[GL_POSITION],
+                spot_direction=p[GL_SPOT_DIRECTION],
+                spot_exponent=p[GL_SPOT_EXPONENT][0],
+                spot_cutoff=p[GL_SPOT_CUTOFF][0],
+                constant_attenuation=p[GL_CONSTANT_ATTENUATION][0],
+                linear_attenuation=p[GL_LINEAR_ATTENUATION][0],
+                quadratic_attenuation=p[GL_QUADRATIC_ATTENUATION][0],
+            )
+            for i, p in enumerate(self.lights)
+        )
+
+    def material_state(self, side: int) -> MaterialState:
+        m = self.materials[side]
+        return MaterialState(
+            ambient=m[GL_AMBIENT],
+            diffuse=m[GL_DIFFUSE],
+            specular=m[GL_SPECULAR],
+            emission=m[GL_EMISSION],
+            shininess=m[GL_SHININESS][0],
+        )

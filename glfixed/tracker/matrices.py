@@ -1,0 +1,77 @@
+"""The three GL matrix stacks and the current matrix mode."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from glfixed.constants import (
+    GL_INVALID_ENUM,
+    GL_MODELVIEW,
+    GL_PROJECTION,
+    GL_STACK_OVERFLOW,
+    GL_STACK_UNDERFLOW,
+    GL_TEXTURE,
+)
+from glfixed.errors import GLError
+from glfixed.tracker import defaults
+
+_MAX_DEPTH = {
+    GL_MODELVIEW: defaults.MAX_MODELVIEW_STACK_DEPTH,
+    GL_PROJECTION: defaults.MAX_PROJECTION_STACK_DEPTH,
+    GL_TEXTURE: defaults.MAX_TEXTURE_STACK_DEPTH,
+}
+
+
+class MatrixStacks:
+    """MODELVIEW, PROJECTION and TEXTURE stacks; operations act on ``mode``'s top."""
+
+    def __init__(self) -> None:
+        self.stacks: dict[int, list[np.ndarray]] = {mode: [np.eye(4)] for mode in _MAX_DEPTH}
+        self.mode = defaults.RASTER_DEFAULTS[defaults.GL_MATRIX_MODE]
+
+    def set_mode(self, mode: int) -> None:
+        if mode not in self.stacks:
+            raise GLError(GL_INVALID_ENUM, f"glMatrixMode({mode:#x})")
+        self.mode = mode
+
+    @property
+    def current(self) -> np.ndarray:
+        return self.stacks[self.mode][-1]
+
+    def top(self, mode: int) -> np.ndarray:
+        return self.stacks[mode][-1]
+
+    @property
+    def modelview(self) -> np.ndarray:
+        return self.stacks[GL_MODELVIEW][-1]
+
+    @property
+    def projection(self) -> np.ndarray:
+        return self.stacks[GL_PROJECTION][-1]
+
+    @property
+    def texture(self) -> np.ndarray:
+        return self.stacks[GL_TEXTURE][-1]
+
+    def depth(self, mode: int) -> int:
+        return len(self.stacks[mode])
+
+    def load(self, m: np.ndarray) -> None:
+        # a fresh array: Draws hold references to the previous top
+        self.stacks[self.mode][-1] = np.array(m, dtype=np.float64)
+
+    def multiply(self, m: np.ndarray) -> None:
+        """current = current @ m (GL post-multiplies)."""
+        self.stacks[self.mode][-1] = self.current @ m
+
+    def push(self) -> None:
+        stack = self.stacks[self.mode]
+        if len(stack) >= _MAX_DEPTH[self.mode]:
+            raise GLError(GL_STACK_OVERFLOW, "glPushMatrix: the stack is full")
+        stack.append(stack[-1].copy())
+
+    def pop(self) -> None:
+        stack = self.stacks[self.mode]
+        if len(stack) <= 1:
+            raise GLError(GL_STACK_UNDERFLOW, "glPopMatrix: the stack has one matrix")
+        stack.pop()

@@ -1,0 +1,361 @@
+"""The state tracker: all GL 1.x state of one context, with GL's error rules.
+
+It makes no GL calls.  Commands validate and change state; draws are turned
+into :class:`~glfixed.frame.Draw` commands that carry an immutable
+:class:`~glfixed.frame.RenderState` snapshot, rebuilt only after a change.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from glfixed.constants import *  # noqa: F403
+from glfixed.errors import GLError
+from glfixed.frame import TRIANGLES, Clear, Draw, LINES, RenderState
+from glfixed.tracker import defaults
+from glfixed.tracker.assembly import VERTICES_PER_PRIMITIVE, assemble
+from glfixed.tracker.lighting import Lighting
+from glfixed.tracker.matrices import MatrixStacks
+from glfixed.tracker.textures import TextureTracker
+from glfixed.tracker.vertices import Vertices
+
+_CLEAR_BITS = GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT | GL_ACCUM_BUFFER_BIT
+
+
+class Tracker:
+    """Every piece of state of one GL context, and the commands drawn since the last frame."""
+
+    def __init__(self, width: int, height: int) -> None:
+        self.error = GL_NO_ERROR
+        self.last_error_message = ""
+        self.caps = dict(defaults.CAPABILITIES)
+        self.raster = dict(defaults.RASTER_DEFAULTS)
+        self.raster[GL_VIEWPORT] = (0, 0, int(width), int(height))
+        self.raster[GL_POLYGON_MODE] = (GL_FILL, GL_FILL)
+        self.pixel_store = {k: self.raster[k] for k in (
+            GL_PACK_ALIGNMENT, GL_UNPACK_ALIGNMENT, GL_PACK_ROW_LENGTH, GL_UNPACK_ROW_LENGTH,
+            GL_UNPACK_SKIP_ROWS, GL_UNPACK_SKIP_PIXELS, GL_PACK_SKIP_ROWS, GL_PACK_SKIP_PIXELS)}
+        self.matrices = MatrixStacks()
+        self.lighting = Lighting(self.changed)
+        self.textures = TextureTracker(self.changed)
+        self.vertices = Vertices()
+        self.commands: list[Clear | Draw] = []
+        self._snapshot: RenderState | None = None
+
+    # -- errors ------------------------------------------------------------------
+    def record_error(self, error: GLError) -> None:
+        """Keep the first error until glGetError reads it (GL's error flag)."""
+        if self.error == GL_NO_ERROR:
+            self.error = error.code
+            self.last_error_message = error.message
+
+    def get_error(self) -> int:
+        code, self.error = self.error, GL_NO_ERROR
+        return code
+
+    def check_outside_begin_end(self, command: str = "this command") -> None:
+        if self.vertices.inside_begin_end:
+            raise GLError(GL_INVALID_OPERATION, f"{command} between glBegin and glEnd")
+
+    def changed(self) -> None:
+        """Drop the cached snapshot: the next draw takes a new one."""
+        self._snapshot = None
+
+    # -- enables -------------------------------------------------------------------
+    def enable(self, cap: int, on: bool) -> None:
+        self.check_outside_begin_end("glEnable/glDisable")
+        if cap not in self.caps:
+            raise GLError(GL_INVALID_ENUM, f"not a capability: {int(cap):#x}")
+        if cap == GL_COLOR_MATERIAL and on != self.caps[cap]:
+            # the current colour is written into the material when tracking starts
+            # and stays there when it stops (GL 2.1 section 2.14.3)
+            self.lighting.apply_color(self.lighting.tracked(True), self.vertices.color)
+        self.caps[cap] = bool(on)
+        self.changed()
+
+    def is_enabled(self, cap: int) -> bool:
+        if cap in self.caps:
+            return self.caps[cap]
+        if cap in (GL_VERTEX_ARRAY, GL_NORMAL_ARRAY, GL_COLOR_ARRAY, GL_TEXTURE_COORD_ARRAY):
+            return cap in self.vertices.enabled_arrays
+        raise GLError(GL_INVALID_ENUM, f"not a capability: {int(cap):#x}")
+
+    def tracked_material(self) -> set[tuple[int, int]]:
+        return self.lighting.tracked(self.caps[GL_COLOR_MATERIAL])
+
+    # -- raster and per-fragment state ------------------------------------------------
+    def set_raster(self, pname: int, value, allowed=None) -> None:
+        """Set an enum- or number-valued piece of raster state after checking it."""
+        self.check_outside_begin_end()
+        if allowed is not None and value not in allowed:
+            raise GLError(GL_INVALID_ENUM, f"{int(value):#x} is not allowed for {int(pname):#x}")
+        self.raster[pname] = value
+        self.changed()
+
+    def set_viewport(self, x: int, y: int, width: int, height: int) -> None:
+        self.check_outside_begin_end("glViewport")
+        if width < 0 or height < 0:
+            raise GLError(GL_INVALID_VALUE, "glViewport: negative size")
+        mx, my = defaults.MAX_VIEWPORT_DIMS
+        self.raster[GL_VIEWPORT] = (int(x), int(y), min(int(width), mx), min(int(height), my))
+        self.changed()
+
+    def set_pixel_store(self, pname: int, value: int) -> None:
+        self.check_outside_begin_end("glPixelStore")
+        if pname not in self.pixel_store:
+            raise GLError(GL_INVALID_ENUM, f"glPixelStore: unknown parameter {int(pname):#x}")
+        if pname in (GL_PACK_ALIGNMENT, GL_UNPACK_ALIGNMENT) and value not in (1, 2, 4, 8):
+            raise GLError(GL_INVALID_VALUE, f"alignment must be 1, 2, 4 or 8, not {value}")
+        if value < 0:
+            raise GLError(GL_INVALID_VALUE, "glPixelStore: negative value")
+        self.pixel_store[pname] = int(value)
+
+    def set_shade_model(self, mode: int) -> None:
+        self.set_raster(GL_SHADE_MODEL, mode, defaults.SHADE_MODELS)
+
+    def set_point_size(self, size: float) -> None:
+        if not size > 0:
+            self.check_outside_begin_end("glPointSize")
+            raise GLError(GL_INVALID_VALUE, f"glPointSize({size}): must be > 0")
+        self.set_raster(GL_POINT_SIZE, float(size))
+
+    def set_line_width(self, width: float) -> None:
+        if not width > 0:
+            self.check_outside_begin_end("glLineWidth")
+            raise GLError(GL_INVALID_VALUE, f"glLineWidth({width}): must be > 0")
+        self.set_raster(GL_LINE_WIDTH, float(width))
+
+    def set_polygon_mode(self, face: int, mode: int) -> None:
+        self.check_outside_begin_end("glPolygonMode")
+        if face not in defaults.FACES or mode not in (GL_POINT, GL_LINE, GL_FILL):
+            raise GLError(GL_INVALID_ENUM, "glPolygonMode: bad face or mode")
+        front, back = self.raster[GL_POLYGON_MODE]
+        front = mode if face in (GL_FRONT, GL_FRONT_AND_BACK) else front
+        back = mode if face in (GL_BACK, GL_FRONT_AND_BACK) else back
+        self.raster[GL_POLYGON_MODE] = (front, back)
+
+    # -- current attributes -------------------------------------------------------------
+    def set_color(self, r: float, g: float, b: float, a: float = 1.0) -> None:
+        self.vertices.color = (float(r), float(g), float(b), float(a))
+
+    def set_normal(self, x: float, y: float, z: float) -> None:
+        self.vertices.normal = (float(x), float(y), float(z))
+
+    def set_texcoord(self, s: float, t: float = 0.0, r: float = 0.0, q: float = 1.0) -> None:
+        self.vertices.texcoord = (float(s), float(t), float(r), float(q))
+
+    @property
+    def current_normal(self) -> tuple[float, float, float]:
+        return self.vertices.normal
+
+    @property
+    def current_color(self) -> tuple[float, float, float, float]:
+        return self.vertices.color
+
+    # -- drawing --------------------------------------------------------------------------
+    def begin(self, mode: int) -> None:
+        self.vertices.begin(mode)
+
+    def end(self) -> None:
+        mode, position, normal, color, texcoord = self.vertices.end()
+        self._emit(mode, position, normal, color, texcoord)
+
+    def draw_arrays(self, mode: int, position, normal=None, color=None, texcoord=None) -> None:
+        """Draw like glBegin(mode); {glNormal; glColor; glTexCoord; glVertex} per row; glEnd.
+
+        Missing attributes take the current value; given ones leave the current
+        value at their last row, as the equivalent immediate-mode calls would.
+        """
+        self.check_outside_begin_end("draw")
+        if mode not in VERTICES_PER_PRIMITIVE:
+            raise GLError(GL_INVALID_ENUM, f"not a primitive mode: {int(mode):#x}")
+        position = np.asarray(position, dtype=np.float32)
+        n = len(position)
+        if position.shape[1] < 4:
+            pad = np.zeros((n, 4), dtype=np.float32)
+            pad[:, 3] = 1.0
+            pad[:, : position.shape[1]] = position
+            position = pad
+
+        def attribute(values, current, width):
+            if values is None:
+                return np.tile(np.array(current, dtype=np.float32), (n, 1))
+            values = np.asarray(values, dtype=np.float32).reshape(n, -1)
+            if values.shape[1] < width:  # e.g. RGB colours or (s, t) texcoords
+                full = np.tile(np.array((0.0, 0.0, 0.0, 1.0), dtype=np.float32), (n, 1))
+                full[:, : values.shape[1]] = values
+                values = full
+            return values
+
+        normal_a = attribute(normal, self.vertices.normal, 3)
+        color_a = attribute(color, self.vertices.color, 4)
+        texcoord_a = attribute(texcoord, self.vertices.texcoord, 4)
+        if n:
+            if normal is not None:
+                self.vertices.normal = tuple(float(v) for v in normal_a[-1])
+            if color is not None:
+                self.vertices.color = tuple(float(v) for v in color_a[-1])
+            if texcoord is not None:
+                self.vertices.texcoord = tuple(float(v) for v in texcoord_a[-1])
+        self._emit(mode, position, normal_a, color_a, texcoord_a)
+
+    def draw_client_arrays(self, mode: int, indices: np.ndarray) -> None:
+        """glDrawArrays / glDrawElements: the enabled client arrays at ``indices``."""
+        self.check_outside_begin_end("glDrawArrays/glDrawElements")
+        if mode not in VERTICES_PER_PRIMITIVE:
+            raise GLError(GL_INVALID_ENUM, f"not a primitive mode: {int(mode):#x}")
+        position, normal, color, texcoord = self.vertices.gather(indices)
+        self._emit(mode, position, normal, color, texcoord)
+
+    def draw_mesh(self, mode: int, position, normal, color, texcoord, indices, cache_key) -> None:
+        """A mesh of the scene API: arrays already (N, 4)/(N, 3)/(N, 4)/(N, 4) float32
+        and triangle/line/point ``indices`` of ``mode``'s kind; the backend may keep
+        its upload under ``cache_key``."""
+        kind = VERTICES_PER_PRIMITIVE[mode]
+        self._append(Draw(
+            state=self.render_state(), modelview=self.matrices.modelview, projection=self.matrices.projection,
+            texture_matrix=self.matrices.texture, position=position, normal=normal, color=color,
+            texcoord=texcoord, vertices_per_primitive=kind, indices=indices, cache_key=cache_key))
+
+    def _emit(self, mode: int, position, normal, color, texcoord) -> None:
+        shade_model = self.raster[GL_SHADE_MODEL]
+        indices = assemble(mode, len(position), shade_model)
+        kind = VERTICES_PER_PRIMITIVE[mode]
+        if kind == TRIANGLES and self.raster[GL_POLYGON_MODE] != (GL_FILL, GL_FILL):
+            indices, kind = self._polygon_mode(indices)
+        if len(indices) == 0:
+            return
+        self._append(Draw(
+            state=self.render_state(), modelview=self.matrices.modelview, projection=self.matrices.projection,
+            texture_matrix=self.matrices.texture, position=position, normal=normal, color=color,
+            texcoord=texcoord, vertices_per_primitive=kind, indices=indices))
+
+    def _polygon_mode(self, indices: np.ndarray) -> tuple[np.ndarray, int]:
+        """glPolygonMode(GL_LINE or GL_POINT) for both faces: triangle edges or corners.
+
+        glfixed applies the front face's mode to every polygon and draws the
+        edges of the triangles it split polygons into (documented limitation).
+        """
+        tri = indices.reshape(-1, 3)
+        if self.raster[GL_POLYGON_MODE][0] == GL_POINT:
+            return np.unique(tri.reshape(-1)).astype(np.uint32), 1
+        edges = np.stack([tri[:, [0, 1]], tri[:, [1, 2]], tri[:, [2, 0]]], axis=1)
+        return np.ascontiguousarray(edges, dtype=np.uint32).reshape(-1), LINES
+
+    def _append(self, draw: Draw) -> None:
+        last = self.commands[-1] if self.commands else None
+        if (
+            isinstance(last, Draw) and last.cache_key is None and draw.cache_key is None
+            and last.state is draw.state and last.vertices_per_primitive == draw.vertices_per_primitive
+            and last.modelview is draw.modelview and last.projection is draw.projection
+            and last.texture_matrix is draw.texture_matrix
+        ):
+            # one state, one set of matrices: one batch (strips of a gluSphere...)
+            offset = len(last.position)
+            last.position = np.concatenate([last.position, draw.position])
+            last.normal = np.concatenate([last.normal, draw.normal])
+            last.color = np.concatenate([last.color, draw.color])
+            last.texcoord = np.concatenate([last.texcoord, draw.texcoord])
+            last.indices = np.concatenate([last.indices, draw.indices + np.uint32(offset)])
+            return
+        self.commands.append(draw)
+
+    def clear(self, mask: int) -> None:
+        self.check_outside_begin_end("glClear")
+        if mask & ~_CLEAR_BITS:
+            raise GLError(GL_INVALID_VALUE, f"glClear: unknown bits in {mask:#x}")
+        color = self.raster[GL_COLOR_CLEAR_VALUE] if mask & GL_COLOR_BUFFER_BIT else None
+        depth = self.raster[GL_DEPTH_CLEAR_VALUE] if mask & GL_DEPTH_BUFFER_BIT else None
+        if color is not None or depth is not None:
+            self.commands.append(Clear(color=color, depth=depth))
+
+    def take_commands(self) -> list[Clear | Draw]:
+        commands, self.commands = self.commands, []
+        return commands
+
+    # -- snapshot --------------------------------------------------------------------------
+    def render_state(self) -> RenderState:
+        if self._snapshot is None:
+            self._snapshot = self._build_snapshot()
+        return self._snapshot
+
+    def _build_snapshot(self) -> RenderState:
+        caps, raster, model = self.caps, self.raster, self.lighting.model
+        fields = self.textures.render_fields(self.is_enabled)
+        return RenderState(
+            lighting=caps[GL_LIGHTING],
+            lights=self.lighting.light_states(self.is_enabled),
+            light_model_ambient=model[GL_LIGHT_MODEL_AMBIENT],
+            local_viewer=model[GL_LIGHT_MODEL_LOCAL_VIEWER][0] != 0.0,
+            two_side=model[GL_LIGHT_MODEL_TWO_SIDE][0] != 0.0,
+            separate_specular=int(model[GL_LIGHT_MODEL_COLOR_CONTROL][0]) == GL_SEPARATE_SPECULAR_COLOR,
+            specular_model=int(model[GL_LIGHT_MODEL_SPECULAR_GLFIXED][0]),
+            front_material=self.lighting.material_state(GL_FRONT),
+            back_material=self.lighting.material_state(GL_BACK),
+            color_material=caps[GL_COLOR_MATERIAL],
+            color_material_face=self.lighting.color_material_face,
+            color_material_mode=self.lighting.color_material_mode,
+            normalize=caps[GL_NORMALIZE],
+            rescale_normal=caps[GL_RESCALE_NORMAL],
+            shade_model=raster[GL_SHADE_MODEL],
+            viewport=raster[GL_VIEWPORT],
+            cull_face=caps[GL_CULL_FACE],
+            cull_face_mode=raster[GL_CULL_FACE_MODE],
+            front_face=raster[GL_FRONT_FACE],
+            depth_test=caps[GL_DEPTH_TEST],
+            depth_func=raster[GL_DEPTH_FUNC],
+            depth_mask=raster[GL_DEPTH_WRITEMASK],
+            blend=caps[GL_BLEND],
+            blend_src=raster[GL_BLEND_SRC],
+            blend_dst=raster[GL_BLEND_DST],
+            point_size=raster[GL_POINT_SIZE],
+            line_width=raster[GL_LINE_WIDTH],
+            **fields,
+        )
+
+    # -- queries ---------------------------------------------------------------------------
+    def get(self, pname: int) -> tuple:
+        """glGet*: the value of ``pname`` as a tuple of numbers."""
+        m = self.matrices
+        matrices = {GL_MODELVIEW_MATRIX: GL_MODELVIEW, GL_PROJECTION_MATRIX: GL_PROJECTION, GL_TEXTURE_MATRIX: GL_TEXTURE}
+        if pname in matrices:
+            from glfixed.transforms import to_gl
+            return tuple(to_gl(m.top(matrices[pname])))
+        depths = {GL_MODELVIEW_STACK_DEPTH: GL_MODELVIEW, GL_PROJECTION_STACK_DEPTH: GL_PROJECTION, GL_TEXTURE_STACK_DEPTH: GL_TEXTURE}
+        if pname in depths:
+            return (m.depth(depths[pname]),)
+        simple = {
+            GL_MATRIX_MODE: m.mode,
+            GL_MAX_LIGHTS: defaults.MAX_LIGHTS,
+            GL_MAX_MODELVIEW_STACK_DEPTH: defaults.MAX_MODELVIEW_STACK_DEPTH,
+            GL_MAX_PROJECTION_STACK_DEPTH: defaults.MAX_PROJECTION_STACK_DEPTH,
+            GL_MAX_TEXTURE_STACK_DEPTH: defaults.MAX_TEXTURE_STACK_DEPTH,
+            GL_MAX_TEXTURE_SIZE: defaults.MAX_TEXTURE_SIZE,
+            GL_CURRENT_COLOR: self.vertices.color,
+            GL_CURRENT_NORMAL: self.vertices.normal,
+            GL_CURRENT_TEXTURE_COORDS: self.vertices.texcoord,
+            GL_MAX_VIEWPORT_DIMS: defaults.MAX_VIEWPORT_DIMS,
+        }
+        if pname in simple:
+            value = simple[pname]
+        elif pname in self.raster:
+            value = self.raster[pname]
+        elif pname in self.pixel_store:
+            value = self.pixel_store[pname]
+        elif pname in self.lighting.model:
+            value = self.lighting.model[pname]
+        elif pname in self.caps:
+            value = self.caps[pname]
+        else:
+            value = self.textures.get(pname)  # raises GL_INVALID_ENUM for unknown names
+        if isinstance(value, tuple):
+            return value
+        if isinstance(value, bool):
+            return (int(value),)
+        return (value,)
+
+    @staticmethod
+    def finite(*values: float) -> bool:
+        return all(math.isfinite(v) for v in values)
