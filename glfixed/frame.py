@@ -174,7 +174,7 @@ class RenderState:
     bump_map: TextureState | None = None
     bump_scale: float = 1.0
     #: unique per snapshot; equal serials mean equal state
-    serial: int = field(default_factory=lambda: next(_serials), compare=False)
+    serial: int = field(default_factory=lambda: next(_serials), compare=False, init=False)
 
     def __hash__(self) -> int:
         return self.serial

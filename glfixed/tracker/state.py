@@ -8,6 +8,7 @@ into :class:`~glfixed.frame.Draw` commands that carry an immutable
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -22,6 +23,41 @@ from glfixed.tracker.textures import TextureTracker
 from glfixed.tracker.vertices import Vertices
 
 _CLEAR_BITS = GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT | GL_ACCUM_BUFFER_BIT
+
+
+@dataclass
+class Overrides:
+    """What an interactive viewer forces on top of a program's state.
+
+    None leaves the program's value.  ``view`` is premultiplied onto every
+    draw's modelview (lights stay where the program put them in eye space).
+    Call :meth:`Tracker.changed` after changing a field.
+    """
+
+    lighting: bool | None = None
+    lights_off: frozenset[int] = frozenset()  # indices 0-7 forced off
+    shade_model: int | None = None
+    specular_model: int | None = None
+    texturing: bool | None = None  # False: texturing forced off
+    wireframe: bool = False
+    view: np.ndarray | None = None
+
+    def apply(self, state: RenderState) -> RenderState:
+        changes: dict[str, object] = {}
+        if self.lighting is not None:
+            changes["lighting"] = self.lighting
+        if self.lights_off:
+            changes["lights"] = tuple(
+                replace(light, enabled=False) if i in self.lights_off else light for i, light in enumerate(state.lights)
+            )
+        if self.shade_model is not None:
+            changes["shade_model"] = self.shade_model
+        if self.specular_model is not None:
+            changes["specular_model"] = self.specular_model
+        if self.texturing is False:
+            changes["texture"] = None
+            changes["bump_map"] = None
+        return replace(state, **changes) if changes else state
 
 
 class Tracker:
@@ -43,6 +79,8 @@ class Tracker:
         self.vertices = Vertices()
         self.commands: list[Clear | Draw] = []
         self._snapshot: RenderState | None = None
+        #: a viewer's overrides, applied on top of the program's own state
+        self.overrides = Overrides()
 
     # -- errors ------------------------------------------------------------------
     def record_error(self, error: GLError) -> None:
@@ -215,20 +253,23 @@ class Tracker:
         its upload under ``cache_key``."""
         kind = VERTICES_PER_PRIMITIVE[mode]
         self._append(Draw(
-            state=self.render_state(), modelview=self.matrices.modelview, projection=self.matrices.projection,
+            state=self.render_state(), modelview=self._modelview(), projection=self.matrices.projection,
             texture_matrix=self.matrices.texture, position=position, normal=normal, color=color,
             texcoord=texcoord, vertices_per_primitive=kind, indices=indices, cache_key=cache_key))
 
+    def _modelview(self) -> np.ndarray:
+        view = self.overrides.view
+        return self.matrices.modelview if view is None else view @ self.matrices.modelview
+
     def _emit(self, mode: int, position, normal, color, texcoord) -> None:
-        shade_model = self.raster[GL_SHADE_MODEL]
-        indices = assemble(mode, len(position), shade_model)
+        indices = assemble(mode, len(position), self.render_state().shade_model)
         kind = VERTICES_PER_PRIMITIVE[mode]
-        if kind == TRIANGLES and self.raster[GL_POLYGON_MODE] != (GL_FILL, GL_FILL):
+        if kind == TRIANGLES and (self.raster[GL_POLYGON_MODE] != (GL_FILL, GL_FILL) or self.overrides.wireframe):
             indices, kind = self._polygon_mode(indices)
         if len(indices) == 0:
             return
         self._append(Draw(
-            state=self.render_state(), modelview=self.matrices.modelview, projection=self.matrices.projection,
+            state=self.render_state(), modelview=self._modelview(), projection=self.matrices.projection,
             texture_matrix=self.matrices.texture, position=position, normal=normal, color=color,
             texcoord=texcoord, vertices_per_primitive=kind, indices=indices))
 
@@ -239,7 +280,7 @@ class Tracker:
         edges of the triangles it split polygons into (documented limitation).
         """
         tri = indices.reshape(-1, 3)
-        if self.raster[GL_POLYGON_MODE][0] == GL_POINT:
+        if self.raster[GL_POLYGON_MODE][0] == GL_POINT and not self.overrides.wireframe:
             return np.unique(tri.reshape(-1)).astype(np.uint32), 1
         edges = np.stack([tri[:, [0, 1]], tri[:, [1, 2]], tri[:, [2, 0]]], axis=1)
         return np.ascontiguousarray(edges, dtype=np.uint32).reshape(-1), LINES
@@ -284,7 +325,7 @@ class Tracker:
     def _build_snapshot(self) -> RenderState:
         caps, raster, model = self.caps, self.raster, self.lighting.model
         fields = self.textures.render_fields(self.is_enabled)
-        return RenderState(
+        state = RenderState(
             lighting=caps[GL_LIGHTING],
             lights=self.lighting.light_states(self.is_enabled),
             light_model_ambient=model[GL_LIGHT_MODEL_AMBIENT],
@@ -314,6 +355,7 @@ class Tracker:
             line_width=raster[GL_LINE_WIDTH],
             **fields,
         )
+        return self.overrides.apply(state)
 
     # -- queries ---------------------------------------------------------------------------
     def get(self, pname: int) -> tuple:
