@@ -24,6 +24,10 @@ class Context:
         self.width, self.height = width, height
         self.tracker = Tracker(width, height)
 
+    def reset_state(self) -> None:
+        """Forget all GL state (back to GL's defaults); pending draws are dropped."""
+        self.tracker = Tracker(self.width, self.height)
+
     def make_current(self) -> None:
         _current.make_current(self)
 

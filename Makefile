@@ -1,0 +1,52 @@
+# glfixed: `make demo` renders the textbook examples to out/, `make test` runs the tests.
+# Each target sets itself up on a fresh machine: system packages (as root, via apt),
+# then a virtual environment in .venv with the package and its test extras.
+
+PYTHON_BASE ?= python3
+VENV        := .venv
+PYTHON      := $(VENV)/bin/python
+STAMP       := $(VENV)/.glfixed-installed
+# Mesa EGL + software renderer (the default backend), OSMesa (optional backend),
+# Xvfb (window tests), the system GLU/freeglut (oracles for glfixed.glu/glut shapes)
+APT_PACKAGES := libegl1 libegl-mesa0 libgl1-mesa-dri libosmesa6 xvfb libglu1-mesa libglut3.12
+
+.PHONY: setup system-deps demo test bench clean
+
+setup: system-deps $(STAMP)
+
+system-deps:
+	@missing=""; for p in $(APT_PACKAGES); do \
+	  dpkg -s $$p >/dev/null 2>&1 || missing="$$missing $$p"; done; \
+	if [ -n "$$missing" ]; then \
+	  if [ "$$(id -u)" = 0 ] && command -v apt-get >/dev/null; then \
+	    echo "installing system packages:$$missing"; \
+	    apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq $$missing >/dev/null; \
+	  else \
+	    echo "missing system packages:$$missing"; \
+	    echo "install them with: sudo apt-get install$$missing"; \
+	  fi; \
+	fi
+
+$(STAMP): pyproject.toml
+	$(PYTHON_BASE) -m venv $(VENV)
+	$(PYTHON) -m pip install -q --upgrade pip
+	$(PYTHON) -m pip install -q -e ".[test]"
+	touch $(STAMP)
+
+demo: setup
+	@mkdir -p out
+	@for example in examples/ex*.py examples/bump_map.py examples/environment_map.py; do \
+	  [ -f $$example ] || continue; \
+	  echo "rendering $$example"; \
+	  GLFIXED_GLUT=headless GLFIXED_GLUT_OUT=out $(PYTHON) $$example || exit 1; \
+	done
+	@ls out/*.png
+
+test: setup
+	$(PYTHON) -m pytest -q
+
+bench: setup
+	$(PYTHON) -m glfixed.bench
+
+clean:
+	rm -rf out build dist *.egg-info .pytest_cache
