@@ -214,7 +214,8 @@ class Draw:
 
 @dataclass(frozen=True)
 class Clear:
-    """Clear the colour and/or depth buffer (None: leave that buffer alone)."""
+    """Clear the colour and/or depth buffer of the whole framebuffer, whatever the
+    depth mask (the tracker already applied glDepthMask); None leaves that buffer alone."""
 
     color: Color | None
     depth: float | None

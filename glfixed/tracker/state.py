@@ -308,7 +308,9 @@ class Tracker:
         if mask & ~_CLEAR_BITS:
             raise GLError(GL_INVALID_VALUE, f"glClear: unknown bits in {mask:#x}")
         color = self.raster[GL_COLOR_CLEAR_VALUE] if mask & GL_COLOR_BUFFER_BIT else None
-        depth = self.raster[GL_DEPTH_CLEAR_VALUE] if mask & GL_DEPTH_BUFFER_BIT else None
+        # glDepthMask(GL_FALSE) protects the depth buffer from glClear too; a frame's
+        # Clear means "clear these buffers", unconditionally
+        depth = self.raster[GL_DEPTH_CLEAR_VALUE] if mask & GL_DEPTH_BUFFER_BIT and self.raster[GL_DEPTH_WRITEMASK] else None
         if color is not None or depth is not None:
             self.commands.append(Clear(color=color, depth=depth))
 

@@ -1,0 +1,232 @@
+"""The scene API: lights, materials, meshes and a camera, named as users know them.
+
+It is a second face of the same state tracker as ``glfixed.gl``: a
+:class:`~glfixed.renderer.Renderer` writes these objects into the tracker with
+the same validation (a bad value raises :class:`glfixed.GLError` here instead of
+setting glGetError).  Defaults come from the one table in
+:mod:`glfixed.tracker.defaults`.
+"""
+
+from __future__ import annotations
+
+import itertools
+from dataclasses import dataclass, field
+from functools import cached_property
+
+import numpy as np
+
+from glfixed import shapes, transforms
+from glfixed.constants import *  # noqa: F403
+from glfixed.tracker import defaults
+from glfixed.tracker.assembly import VERTICES_PER_PRIMITIVE, assemble
+
+Color = tuple[float, float, float, float]
+_mesh_keys = itertools.count(1)
+
+
+def _light_default(pname: int, index: int = 0):
+    return lambda: tuple(defaults.light_defaults(index)[pname])
+
+
+def _material_default(pname: int):
+    return lambda: tuple(defaults.MATERIAL_DEFAULTS[pname])
+
+
+@dataclass
+class Light:
+    """A GL light.  ``position`` is in world space (w = 0: a direction towards the light).
+
+    The defaults are GL's LIGHT0: white, directional from +z.
+    """
+
+    position: tuple[float, float, float, float] = field(default_factory=_light_default(GL_POSITION))
+    ambient: Color = field(default_factory=_light_default(GL_AMBIENT))
+    diffuse: Color = field(default_factory=_light_default(GL_DIFFUSE))
+    specular: Color = field(default_factory=_light_default(GL_SPECULAR))
+    spot_direction: tuple[float, float, float] = field(default_factory=_light_default(GL_SPOT_DIRECTION))
+    spot_exponent: float = defaults.light_defaults(0)[GL_SPOT_EXPONENT][0]
+    spot_cutoff: float = defaults.light_defaults(0)[GL_SPOT_CUTOFF][0]
+    attenuation: tuple[float, float, float] = (
+        defaults.light_defaults(0)[GL_CONSTANT_ATTENUATION][0],
+        defaults.light_defaults(0)[GL_LINEAR_ATTENUATION][0],
+        defaults.light_defaults(0)[GL_QUADRATIC_ATTENUATION][0],
+    )
+    enabled: bool = True
+
+    @classmethod
+    def directional(cls, direction, color: Color = (1, 1, 1, 1), **kwargs) -> Light:
+        """Light arriving from ``direction`` (the direction towards the light)."""
+        return cls(position=(*map(float, direction), 0.0), diffuse=color, specular=color, **kwargs)
+
+    @classmethod
+    def point(cls, position, color: Color = (1, 1, 1, 1), attenuation=(1.0, 0.0, 0.0), **kwargs) -> Light:
+        return cls(position=(*map(float, position), 1.0), diffuse=color, specular=color, attenuation=attenuation, **kwargs)
+
+    @classmethod
+    def spot(cls, position, direction, cutoff: float, exponent: float = 0.0, color: Color = (1, 1, 1, 1), **kwargs) -> Light:
+        return cls(position=(*map(float, position), 1.0), spot_direction=tuple(direction), spot_cutoff=cutoff,
+                   spot_exponent=exponent, diffuse=color, specular=color, **kwargs)
+
+
+@dataclass
+class Material:
+    """A GL material (both faces unless a Mesh is given a separate back material)."""
+
+    ambient: Color = field(default_factory=_material_default(GL_AMBIENT))
+    diffuse: Color = field(default_factory=_material_default(GL_DIFFUSE))
+    specular: Color = field(default_factory=_material_default(GL_SPECULAR))
+    emission: Color = field(default_factory=_material_default(GL_EMISSION))
+    shininess: float = defaults.MATERIAL_DEFAULTS[GL_SHININESS][0]
+
+
+class Mesh:
+    """Vertex arrays and the GL primitives they form.
+
+    Built from numpy arrays (``Mesh(positions, normals, indices=...)`` draws
+    triangles) or from the glu/glut shapes (:meth:`sphere`, :meth:`from_shape`).
+    The arrays are frozen: a renderer may keep their upload.
+    """
+
+    def __init__(self, position, normal=None, color=None, texcoord=None, indices=None, mode: int = GL_TRIANGLES,
+                 material: Material | None = None, back_material: Material | None = None,
+                 transform=None) -> None:
+        position = np.asarray(position, dtype=np.float32)
+        if position.ndim != 2 or position.shape[1] not in (2, 3, 4):
+            raise ValueError(f"positions must be (N, 2|3|4), got {position.shape}")
+        n = len(position)
+        self.position = self._widen(position, (0.0, 0.0, 0.0, 1.0))
+        self.normal = self._rows(normal, n, 3, (0.0, 0.0, 1.0), "normals")
+        self.color = self._widen(self._rows(color, n, None, (1.0, 1.0, 1.0, 1.0), "colors"), (0.0, 0.0, 0.0, 1.0))
+        self.texcoord = self._widen(self._rows(texcoord, n, None, (0.0, 0.0, 0.0, 1.0), "texcoords"), (0.0, 0.0, 0.0, 1.0))
+        if mode not in VERTICES_PER_PRIMITIVE:
+            raise ValueError(f"not a primitive mode: {mode:#x}")
+        if indices is None:
+            self._groups = [(mode, np.arange(n, dtype=np.uint32))]
+        else:
+            indices = np.asarray(indices, dtype=np.int64).reshape(-1)
+            if len(indices) and (indices.min() < 0 or indices.max() >= n):
+                raise ValueError(f"indices must be in [0, {n})")
+            self._groups = [(mode, indices.astype(np.uint32))]
+        self.material = material or Material()
+        self.back_material = back_material
+        self.transform = np.eye(4) if transform is None else np.asarray(transform, dtype=np.float64)
+        for a in (self.position, self.normal, self.color, self.texcoord):
+            a.flags.writeable = False
+        #: identifies these (frozen) arrays for a backend's upload cache
+        self.key = next(_mesh_keys)
+
+    @staticmethod
+    def _rows(values, n: int, width: int | None, default, what: str) -> np.ndarray:
+        if values is None:
+            return np.tile(np.array(default, dtype=np.float32), (n, 1))
+        a = np.asarray(values, dtype=np.float32)
+        if a.ndim != 2 or len(a) != n or (width is not None and a.shape[1] != width):
+            raise ValueError(f"{what} must have one row per vertex ({n}), got {a.shape}")
+        return a
+
+    @staticmethod
+    def _widen(a: np.ndarray, pad) -> np.ndarray:
+        if a.shape[1] == 4:
+            return np.ascontiguousarray(a)
+        full = np.tile(np.array(pad, dtype=np.float32), (len(a), 1))
+        full[:, : a.shape[1]] = a
+        return full
+
+    @classmethod
+    def from_shape(cls, primitives: list[shapes.Primitive], **kwargs) -> Mesh:
+        """A mesh from the glBegin/glEnd groups of a :mod:`glfixed.shapes` generator."""
+        positions, normals, texcoords, groups, offset = [], [], [], [], 0
+        for p in primitives:
+            n = len(p)
+            positions.append(p.position)
+            normals.append(p.normal if p.normal is not None else np.tile(np.float32((0, 0, 1)), (n, 1)))
+            texcoords.append(p.texcoord if p.texcoord is not None else np.zeros((n, 2), np.float32))
+            groups.append((p.mode, offset, n))
+            offset += n
+        kinds = {VERTICES_PER_PRIMITIVE[mode] for mode, _, _ in groups}
+        if len(kinds) != 1:
+            raise ValueError("a mesh holds one kind of primitive (points, lines or triangles)")
+        mesh = cls(np.concatenate(positions), np.concatenate(normals), texcoord=np.concatenate(texcoords), **kwargs)
+        mesh._groups = [(mode, np.arange(start, start + n, dtype=np.uint32)) for mode, start, n in groups]
+        return mesh
+
+    @classmethod
+    def sphere(cls, radius: float = 1.0, slices: int = 32, stacks: int = 32, **kwargs) -> Mesh:
+        """gluSphere's tessellation (quad strips and fans), texture coordinates included."""
+        return cls.from_shape(shapes.sphere(radius, slices, stacks, texture=True), **kwargs)
+
+    @property
+    def vertices_per_primitive(self) -> int:
+        return VERTICES_PER_PRIMITIVE[self._groups[0][0]]
+
+    def indices(self, shade_model: int) -> np.ndarray:
+        """Assembled indices for ``shade_model`` (flat quads split differently)."""
+        return self._indices[GL_FLAT if shade_model == GL_FLAT else GL_SMOOTH]
+
+    @cached_property
+    def _indices(self) -> dict[int, np.ndarray]:
+        out = {}
+        for shade in (GL_SMOOTH, GL_FLAT):
+            parts = [vertices[assemble(mode, len(vertices), shade)] for mode, vertices in self._groups]
+            out[shade] = np.ascontiguousarray(np.concatenate(parts), dtype=np.uint32)
+        return out
+
+
+@dataclass
+class Camera:
+    """A look-at camera with a perspective (``fovy`` degrees) or orthographic projection."""
+
+    eye: tuple[float, float, float] = (0.0, 0.0, 5.0)
+    target: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    up: tuple[float, float, float] = (0.0, 1.0, 0.0)
+    fovy: float = 30.0
+    near: float = 0.1
+    far: float = 100.0
+    ortho_height: float | None = None  # set: orthographic, this many units tall
+
+    def view(self) -> np.ndarray:
+        return transforms.look_at(self.eye, self.target, self.up)
+
+    def projection(self, aspect: float) -> np.ndarray:
+        if self.ortho_height is not None:
+            h = self.ortho_height / 2
+            return transforms.ortho(-h * aspect, h * aspect, -h, h, self.near, self.far)
+        return transforms.perspective(self.fovy, aspect, self.near, self.far)
+
+
+_SHADING = {"flat": GL_FLAT, "smooth": GL_SMOOTH, "fragment": GL_PER_FRAGMENT_GLFIXED}
+_SPECULAR = {"blinn": GL_BLINN_GLFIXED, "phong": GL_PHONG_REFLECTION_GLFIXED}
+
+
+@dataclass
+class Scene:
+    """What a :class:`~glfixed.renderer.Renderer` draws."""
+
+    meshes: list[Mesh] = field(default_factory=list)
+    lights: list[Light] = field(default_factory=lambda: [Light()])
+    camera: Camera = field(default_factory=Camera)
+    ambient: Color = field(default_factory=lambda: tuple(defaults.LIGHT_MODEL_DEFAULTS[GL_LIGHT_MODEL_AMBIENT]))
+    background: Color = (0.0, 0.0, 0.0, 1.0)
+    shading: str = "smooth"  # "flat", "smooth" (per vertex, Gouraud) or "fragment" (Phong shading)
+    specular: str = "blinn"  # "blinn" (GL's half vector) or "phong" (the textbook's reflection vector)
+    two_side: bool = False
+    local_viewer: bool = False
+    separate_specular: bool = False
+    normalize: bool = True
+    cull_back_faces: bool = False
+
+    def add(self, mesh: Mesh) -> Mesh:
+        self.meshes.append(mesh)
+        return mesh
+
+    @property
+    def shade_model(self) -> int:
+        if self.shading not in _SHADING:
+            raise ValueError(f"shading must be one of {sorted(_SHADING)}, not {self.shading!r}")
+        return _SHADING[self.shading]
+
+    @property
+    def specular_model(self) -> int:
+        if self.specular not in _SPECULAR:
+            raise ValueError(f"specular must be one of {sorted(_SPECULAR)}, not {self.specular!r}")
+        return _SPECULAR[self.specular]
