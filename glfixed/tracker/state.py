@@ -78,6 +78,8 @@ class Tracker:
         self.textures = TextureTracker(self.changed)
         self.vertices = Vertices()
         self.commands: list[Clear | Draw] = []
+        self._open: list[Draw] = []  # the batch being merged, not yet in commands
+        self._shape_cache: dict[tuple, tuple] = {}
         self._snapshot: RenderState | None = None
         #: a viewer's overrides, applied on top of the program's own state
         self.overrides = Overrides()
@@ -247,6 +249,10 @@ class Tracker:
         position, normal, color, texcoord = self.vertices.gather(indices)
         self._emit(mode, position, normal, color, texcoord)
 
+    @property
+    def current_texcoord(self) -> tuple[float, float, float, float]:
+        return self.vertices.texcoord
+
     def draw_mesh(self, mode: int, position, normal, color, texcoord, indices, cache_key) -> None:
         """A mesh of the scene API: arrays already (N, 4)/(N, 3)/(N, 4)/(N, 4) float32
         and triangle/line/point ``indices`` of ``mode``'s kind; the backend may keep
@@ -286,22 +292,100 @@ class Tracker:
         return np.ascontiguousarray(edges, dtype=np.uint32).reshape(-1), LINES
 
     def _append(self, draw: Draw) -> None:
-        last = self.commands[-1] if self.commands else None
-        if (
-            isinstance(last, Draw) and last.cache_key is None and draw.cache_key is None
-            and last.state is draw.state and last.vertices_per_primitive == draw.vertices_per_primitive
-            and last.modelview is draw.modelview and last.projection is draw.projection
-            and last.texture_matrix is draw.texture_matrix
-        ):
-            # one state, one set of matrices: one batch (strips of a gluSphere...)
-            offset = len(last.position)
-            last.position = np.concatenate([last.position, draw.position])
-            last.normal = np.concatenate([last.normal, draw.normal])
-            last.color = np.concatenate([last.color, draw.color])
-            last.texcoord = np.concatenate([last.texcoord, draw.texcoord])
-            last.indices = np.concatenate([last.indices, draw.indices + np.uint32(offset)])
+        """Queue a draw; consecutive draws with one state and one set of matrices
+        (the strips of a gluSphere, a glBegin/glEnd per quad...) become one batch."""
+        if self._open and self._mergeable(self._open[0], draw):
+            self._open.append(draw)
             return
-        self.commands.append(draw)
+        self._close_batch()
+        if draw.cache_key is None:
+            self._open = [draw]
+        else:
+            self.commands.append(draw)
+
+    @staticmethod
+    def _mergeable(a: Draw, b: Draw) -> bool:
+        return (
+            b.cache_key is None and a.state is b.state and a.vertices_per_primitive == b.vertices_per_primitive
+            and a.modelview is b.modelview and a.projection is b.projection and a.texture_matrix is b.texture_matrix
+        )
+
+    def _close_batch(self) -> None:
+        """Concatenate the open batch once (not at every append: that would be quadratic)."""
+        if not self._open:
+            return
+        first = self._open[0]
+        if len(self._open) > 1:
+            offsets = np.cumsum([0] + [len(d.position) for d in self._open[:-1]]).astype(np.uint32)
+            first = replace(
+                first,
+                position=np.concatenate([d.position for d in self._open]),
+                normal=np.concatenate([d.normal for d in self._open]),
+                color=np.concatenate([d.color for d in self._open]),
+                texcoord=np.concatenate([d.texcoord for d in self._open]),
+                indices=np.concatenate([d.indices + o for d, o in zip(self._open, offsets)]),
+            )
+        self.commands.append(first)
+        self._open = []
+
+    def draw_primitives(self, primitives) -> None:
+        """Draw the glBegin/glEnd groups of a :mod:`glfixed.shapes` generator as one batch.
+
+        Equivalent to one :meth:`draw_arrays` per group; the assembled arrays
+        are kept for the same (immutable, cached) primitives and current
+        values, so a backend may keep their upload too.
+        """
+        self.check_outside_begin_end("draw")
+        v = self.vertices
+        shade = self.render_state().shade_model
+        # the generators cache their Primitive objects: the same objects, the same arrays
+        key = (tuple(map(id, primitives)), shade == GL_FLAT, v.normal, v.texcoord, v.color, self.raster[GL_POLYGON_MODE], self.overrides.wireframe)
+        entry = self._shape_cache.get(key)
+        if entry is None or any(a is not b for a, b in zip(entry[0], primitives)):
+            entry = (tuple(primitives), self._assemble_primitives(primitives, shade), object())
+            self._shape_cache[key] = entry
+            while len(self._shape_cache) > 32:
+                self._shape_cache.pop(next(iter(self._shape_cache)))
+        _, (kind, position, normal, color, texcoord, indices), token = entry
+        if len(indices):
+            self._append(Draw(
+                state=self.render_state(), modelview=self._modelview(), projection=self.matrices.projection,
+                texture_matrix=self.matrices.texture, position=position, normal=normal, color=color,
+                texcoord=texcoord, vertices_per_primitive=kind, indices=indices, cache_key=token))
+        last = primitives[-1] if primitives else None
+        if last is not None and last.normal is not None:
+            v.normal = tuple(float(c) for c in last.normal[-1])
+        if last is not None and last.texcoord is not None:
+            v.texcoord = (float(last.texcoord[-1][0]), float(last.texcoord[-1][1]), 0.0, 1.0)
+
+    def _assemble_primitives(self, primitives, shade: int):
+        v = self.vertices
+        positions, normals, texcoords, indices, offset = [], [], [], [], 0
+        kinds = {VERTICES_PER_PRIMITIVE[p.mode] for p in primitives}
+        if len(kinds) > 1:
+            raise ValueError("one shape mixes points, lines and triangles")
+        for p in primitives:
+            n = len(p.position)
+            positions.append(p.position)
+            normals.append(p.normal if p.normal is not None else np.tile(np.float32(v.normal), (n, 1)))
+            texcoords.append(p.texcoord if p.texcoord is not None else np.tile(np.float32(v.texcoord[:2]), (n, 1)))
+            indices.append(assemble(p.mode, n, shade) + np.uint32(offset))
+            offset += n
+        if not primitives:
+            empty = np.zeros((0, 4), np.float32)
+            return TRIANGLES, empty, empty[:, :3], empty, empty, np.zeros(0, np.uint32)
+        position = np.ones((offset, 4), np.float32)
+        position[:, :3] = np.concatenate(positions)
+        texcoord = np.tile(np.float32(v.texcoord), (offset, 1))
+        texcoord[:, :2] = np.concatenate(texcoords)
+        color = np.tile(np.float32(v.color), (offset, 1))
+        for a in (position, texcoord, color):
+            a.flags.writeable = False
+        kind = kinds.pop()
+        index = np.concatenate(indices).astype(np.uint32)
+        if kind == TRIANGLES and (self.raster[GL_POLYGON_MODE] != (GL_FILL, GL_FILL) or self.overrides.wireframe):
+            index, kind = self._polygon_mode(index)
+        return kind, position, np.concatenate(normals), color, texcoord, index
 
     def clear(self, mask: int) -> None:
         self.check_outside_begin_end("glClear")
@@ -312,9 +396,11 @@ class Tracker:
         # Clear means "clear these buffers", unconditionally
         depth = self.raster[GL_DEPTH_CLEAR_VALUE] if mask & GL_DEPTH_BUFFER_BIT and self.raster[GL_DEPTH_WRITEMASK] else None
         if color is not None or depth is not None:
+            self._close_batch()
             self.commands.append(Clear(color=color, depth=depth))
 
     def take_commands(self) -> list[Clear | Draw]:
+        self._close_batch()
         commands, self.commands = self.commands, []
         return commands
 
