@@ -1,0 +1,156 @@
+// The fixed-function program: one source for every variant, specialised by
+// #defines (see glfixed/backends/gpu.py, program_defines).  Stages are split by
+// VERTEX_SHADER / FRAGMENT_SHADER.
+//
+// Shading:
+//   LIGHTING && !PER_FRAGMENT  the equation per vertex, colours clamped there and
+//                              interpolated (FLAT: `flat` varyings, core GL's
+//                              last-vertex provoking convention = GL 1.x's)
+//   LIGHTING && PER_FRAGMENT   eye position, normal and vertex colour interpolated,
+//                              the equation per fragment (Phong shading)
+//   !LIGHTING                  the vertex colour (clamped), smooth or flat
+//
+// Per-fragment normals: the vertex stage applies GL's rule (inverse-transpose,
+// RESCALE folded into the matrix, NORMALIZE if enabled, else as is); the
+// fragment stage interpolates the direction and the length separately and uses
+// normalize(direction) * length.  So unit normals stay unit across a triangle
+// (what Phong shading needs) and a constant normal of any length gives exactly
+// the per-vertex result (GL does not normalise unless asked).
+
+#include "common.glsl"
+#include "lighting.glsl"
+#include "texture.glsl"
+#if BUMP
+#include "bump.glsl"
+#endif
+
+#ifndef NORMALIZE
+#define NORMALIZE 0
+#endif
+
+#define LIT_PER_FRAGMENT (LIGHTING && PER_FRAGMENT)
+#define LIT_TWO_SIDE (LIGHTING && TWO_SIDE)
+#define HAS_TEXCOORD (TEXTURE || BUMP)
+
+#if FLAT && !LIT_PER_FRAGMENT
+#define SHADE flat
+#else
+#define SHADE smooth
+#endif
+
+#if defined VERTEX_SHADER
+
+in vec4 in_position;
+in vec3 in_normal;
+in vec4 in_color;
+in vec4 in_texcoord;
+
+uniform mat4 u_mvp;
+uniform mat4 u_modelview;
+uniform mat3 u_normal_matrix;   // inverse-transpose of the modelview 3x3 (x rescale)
+uniform mat4 u_texture_matrix;
+
+#if LIT_PER_FRAGMENT
+out vec4 v_eye;
+out vec3 v_normal;
+out float v_normal_length;
+out vec4 v_color;
+#else
+SHADE out vec4 v_front;
+SHADE out vec4 v_front_secondary;
+#if LIT_TWO_SIDE
+SHADE out vec4 v_back;
+SHADE out vec4 v_back_secondary;
+#endif
+#endif
+#if HAS_TEXCOORD
+out vec4 v_texcoord;
+#endif
+
+void main() {
+    vec4 eye = u_modelview * in_position;
+    vec3 n = u_normal_matrix * in_normal;
+#if NORMALIZE
+    n = safe_normalize(n);
+#endif
+    gl_Position = u_mvp * in_position;
+
+#if LIT_PER_FRAGMENT
+    v_eye = eye;
+    v_normal = n;
+    v_normal_length = length(n);
+    v_color = in_color;
+#elif LIGHTING
+    vec3 P = eye.xyz / eye.w;
+    light_model(0, n, P, in_color, v_front, v_front_secondary);
+#if LIT_TWO_SIDE
+    light_model(1, -n, P, in_color, v_back, v_back_secondary);
+#endif
+#else
+    v_front = clamp(in_color, 0.0, 1.0);
+    v_front_secondary = vec4(0.0);
+#endif
+
+#if HAS_TEXCOORD
+    v_texcoord = texture_coords(in_texcoord, in_position, eye, n, u_texture_matrix);
+#endif
+}
+
+#endif  // VERTEX_SHADER
+
+#if defined FRAGMENT_SHADER
+
+#if LIT_PER_FRAGMENT
+in vec4 v_eye;
+in vec3 v_normal;
+in float v_normal_length;
+in vec4 v_color;
+#else
+SHADE in vec4 v_front;
+SHADE in vec4 v_front_secondary;
+#if LIT_TWO_SIDE
+SHADE in vec4 v_back;
+SHADE in vec4 v_back_secondary;
+#endif
+#endif
+#if HAS_TEXCOORD
+in vec4 v_texcoord;
+#endif
+
+out vec4 f_color;
+
+void main() {
+    vec4 primary;
+    vec4 secondary;
+#if LIT_PER_FRAGMENT
+    vec3 P = v_eye.xyz / v_eye.w;
+    vec3 n = safe_normalize(v_normal) * v_normal_length;
+#if BUMP
+    n = bump_normal(n, P, v_texcoord);
+#endif
+#if TWO_SIDE
+    if (gl_FrontFacing) {
+        light_model(0, n, P, v_color, primary, secondary);
+    } else {
+        light_model(1, -n, P, v_color, primary, secondary);
+    }
+#else
+    light_model(0, n, P, v_color, primary, secondary);
+#endif
+#elif LIT_TWO_SIDE
+    primary = gl_FrontFacing ? v_front : v_back;
+    secondary = gl_FrontFacing ? v_front_secondary : v_back_secondary;
+#else
+    primary = v_front;
+    secondary = v_front_secondary;
+#endif
+
+    vec4 color = primary;
+#if TEXTURE
+    color = texture_env(primary, sample_texture(v_texcoord));
+#endif
+    // colour sum: the separate specular colour is added after texturing
+    f_color = vec4(min(color.rgb + secondary.rgb, 1.0), color.a);
+}
+
+#endif  // FRAGMENT_SHADER
