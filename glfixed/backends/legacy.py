@@ -1,0 +1,337 @@
+"""The legacy backend: replay a frame through Mesa's own fixed-function pipeline.
+
+Every :class:`~glfixed.frame.Draw` is replayed with the real GL 1.x calls
+(glLight, glMaterial, glTexEnv, glTexGen, client arrays, glDrawElements) on a
+compatibility-profile context from :mod:`glfixed.contexts.compat`, so Mesa's
+fixed function draws the same scene with the same llvmpipe rasterizer.  It is
+an oracle for tests: slow (PyOpenGL, state set per draw), never used to render
+for users.
+
+What it cannot replay, because Mesa has no equivalent:
+
+* ``GL_PER_FRAGMENT_GLFIXED`` shading is replayed as ``GL_SMOOTH`` (Mesa
+  lights per vertex only), so such images are *not* comparable pixel for
+  pixel; :func:`approximations` names them.
+* ``GL_PHONG_REFLECTION_GLFIXED`` (the textbook's r.v specular) and the bump
+  map extension raise :class:`UnsupportedByMesa`; :func:`unsupported_reason`
+  says so beforehand, for tests to skip.
+
+Import this module (or :mod:`glfixed.contexts.compat`) before anything imports
+``OpenGL.GL``: see that module for why.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from glfixed import constants as C
+from glfixed.contexts.compat import CompatContext, create_compat_context
+from glfixed.frame import LINES, POINTS, TRIANGLES, Clear, Draw, Frame, RenderState, TextureState
+
+_PRIMITIVES = {POINTS: C.GL_POINTS, LINES: C.GL_LINES, TRIANGLES: C.GL_TRIANGLES}
+
+#: base format -> (sized legacy internal format, client format of the upload)
+_TEXTURE_FORMATS = {
+    C.GL_ALPHA: (C.GL_ALPHA8, C.GL_ALPHA),
+    C.GL_LUMINANCE: (C.GL_LUMINANCE8, C.GL_LUMINANCE),
+    C.GL_LUMINANCE_ALPHA: (C.GL_LUMINANCE8_ALPHA8, C.GL_LUMINANCE_ALPHA),
+    # INTENSITY is an internal format only; its single channel uploads as LUMINANCE
+    C.GL_INTENSITY: (C.GL_INTENSITY8, C.GL_LUMINANCE),
+    C.GL_RGB: (C.GL_RGB8, C.GL_RGB),
+    C.GL_RGBA: (C.GL_RGBA8, C.GL_RGBA),
+}
+
+_TEXGEN_COORDS = (
+    (C.GL_S, C.GL_TEXTURE_GEN_S),
+    (C.GL_T, C.GL_TEXTURE_GEN_T),
+    (C.GL_R, C.GL_TEXTURE_GEN_R),
+    (C.GL_Q, C.GL_TEXTURE_GEN_Q),
+)
+
+
+class UnsupportedByMesa(NotImplementedError):
+    """The frame uses a glfixed extension that Mesa's fixed function cannot draw."""
+
+
+def unsupported_reason(state: RenderState) -> str | None:
+    """Why ``state`` cannot be replayed by Mesa, or None if it can."""
+    if state.lighting and state.specular_model == C.GL_PHONG_REFLECTION_GLFIXED:
+        return "GL_PHONG_REFLECTION_GLFIXED (textbook r.v specular) has no Mesa equivalent"
+    if state.bump_map is not None:
+        return "GL_BUMP_MAP_GLFIXED has no Mesa equivalent"
+    return None
+
+
+def approximations(state: RenderState) -> list[str]:
+    """What the replay of ``state`` draws differently from glfixed (empty: exact)."""
+    notes = []
+    if state.shade_model == C.GL_PER_FRAGMENT_GLFIXED:
+        notes.append("GL_PER_FRAGMENT_GLFIXED replayed as GL_SMOOTH (Mesa lights per vertex)")
+    return notes
+
+
+def _gl_matrix(m: np.ndarray) -> np.ndarray:
+    """A column-vector-convention matrix in GL's column-major memory order."""
+    return np.ascontiguousarray(np.asarray(m, dtype=np.float64).T)
+
+
+def _texels(data: np.ndarray) -> np.ndarray:
+    """[0, 1] float texels as uint8, rounded the way GL converts to unorm8."""
+    return np.ascontiguousarray(np.rint(np.clip(data, 0.0, 1.0) * 255.0).astype(np.uint8))
+
+
+class LegacyBackend:
+    """Backend that replays frames with PyOpenGL's real fixed-function calls.
+
+    Raises:
+        ContextError: from the constructor, when no compatibility context can be made.
+    """
+
+    name = "legacy"
+
+    def __init__(self, width: int, height: int) -> None:
+        self._ctx: CompatContext | None = create_compat_context(width, height)
+        self.GL = self._ctx.GL
+        self.width, self.height = int(width), int(height)
+        self._textures: dict[int, tuple[int, int]] = {}  # frame texture name -> (version, GL id)
+        with self._ctx.current():
+            GL = self.GL
+            GL.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, 1)
+            GL.glPixelStorei(GL.GL_PACK_ALIGNMENT, 1)
+            # GL's default, stated: the provoking vertex is the last one, as in the frame
+            GL.glProvokingVertex(GL.GL_LAST_VERTEX_CONVENTION)
+
+    # -- Backend protocol ---------------------------------------------------
+
+    def execute(self, frame: Frame) -> None:
+        """Replay the frame's commands in order."""
+        ctx = self._context()
+        if (frame.width, frame.height) != (self.width, self.height):
+            self.resize(frame.width, frame.height)
+        for command in frame.commands:
+            if isinstance(command, Draw):
+                reason = unsupported_reason(command.state)
+                if reason:
+                    raise UnsupportedByMesa(reason)
+        with ctx.current():
+            for command in frame.commands:
+                if isinstance(command, Clear):
+                    self._clear(command)
+                else:
+                    self._draw(command)
+            self.GL.glFinish()
+
+    def read_color(self) -> np.ndarray:
+        """(height, width, 4) uint8, row 0 at the bottom."""
+        GL = self.GL
+        with self._context().current():
+            raw = GL.glReadPixels(0, 0, self.width, self.height, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE)
+        return np.frombuffer(_bytes(raw), np.uint8).reshape(self.height, self.width, 4).copy()
+
+    def read_depth(self) -> np.ndarray:
+        """(height, width) float32 in [0, 1], row 0 at the bottom."""
+        GL = self.GL
+        with self._context().current():
+            raw = GL.glReadPixels(0, 0, self.width, self.height, GL.GL_DEPTH_COMPONENT, GL.GL_FLOAT)
+        return np.frombuffer(_bytes(raw), np.float32).reshape(self.height, self.width).copy()
+
+    def resize(self, width: int, height: int) -> None:
+        """Reallocate the framebuffer (contents become undefined)."""
+        self._context().resize(width, height)
+        self.width, self.height = int(width), int(height)
+
+    def info(self) -> dict[str, str]:
+        """GL_VENDOR, GL_RENDERER and GL_VERSION of the compatibility context."""
+        return self._context().info()
+
+    def release(self) -> None:
+        """Free textures, the FBO and the context."""
+        if self._ctx is None:
+            return
+        with self._ctx.current():
+            ids = [gl_id for _, gl_id in self._textures.values()]
+            if ids:
+                self.GL.glDeleteTextures(ids)
+        self._textures.clear()
+        self._ctx.release()
+        self._ctx = None
+
+    # -- replay ---------------------------------------------------------------
+
+    def _context(self) -> CompatContext:
+        if self._ctx is None:
+            raise RuntimeError("LegacyBackend was released")
+        return self._ctx
+
+    def _clear(self, clear: Clear) -> None:
+        GL = self.GL
+        bits = 0
+        if clear.color is not None:
+            GL.glClearColor(*clear.color)
+            GL.glColorMask(True, True, True, True)
+            bits |= GL.GL_COLOR_BUFFER_BIT
+        if clear.depth is not None:
+            GL.glClearDepth(clear.depth)
+            # a frame's Clear clears: the depth mask of the last draw does not apply
+            GL.glDepthMask(GL.GL_TRUE)
+            bits |= GL.GL_DEPTH_BUFFER_BIT
+        if bits:
+            GL.glClear(bits)
+
+    def _draw(self, draw: Draw) -> None:
+        GL = self.GL
+        state = draw.state
+        if len(draw.indices) == 0:
+            return
+        GL.glMatrixMode(GL.GL_PROJECTION)
+        GL.glLoadMatrixd(_gl_matrix(draw.projection))
+        GL.glMatrixMode(GL.GL_TEXTURE)
+        GL.glLoadMatrixd(_gl_matrix(draw.texture_matrix))
+        GL.glMatrixMode(GL.GL_MODELVIEW)
+        # Light positions, spot directions and eye planes are already in eye
+        # space: give them to GL under an identity modelview so GL leaves them so.
+        GL.glLoadIdentity()
+        self._lighting(state)
+        self._texgen(state)
+        GL.glLoadMatrixd(_gl_matrix(draw.modelview))
+        self._raster(state)
+        self._texture(state.texture)
+        self._arrays_and_draw(draw)
+
+    def _lighting(self, state: RenderState) -> None:
+        GL = self.GL
+        _enable(GL, GL.GL_LIGHTING, state.lighting)
+        for i, light in enumerate(state.lights):
+            n = GL.GL_LIGHT0 + i
+            GL.glLightfv(n, GL.GL_AMBIENT, light.ambient)
+            GL.glLightfv(n, GL.GL_DIFFUSE, light.diffuse)
+            GL.glLightfv(n, GL.GL_SPECULAR, light.specular)
+            GL.glLightfv(n, GL.GL_POSITION, light.position)
+            GL.glLightfv(n, GL.GL_SPOT_DIRECTION, light.spot_direction)
+            GL.glLightf(n, GL.GL_SPOT_EXPONENT, light.spot_exponent)
+            GL.glLightf(n, GL.GL_SPOT_CUTOFF, light.spot_cutoff)
+            GL.glLightf(n, GL.GL_CONSTANT_ATTENUATION, light.constant_attenuation)
+            GL.glLightf(n, GL.GL_LINEAR_ATTENUATION, light.linear_attenuation)
+            GL.glLightf(n, GL.GL_QUADRATIC_ATTENUATION, light.quadratic_attenuation)
+            _enable(GL, n, light.enabled)
+        for i in range(len(state.lights), 8):
+            GL.glDisable(GL.GL_LIGHT0 + i)
+        GL.glLightModelfv(GL.GL_LIGHT_MODEL_AMBIENT, state.light_model_ambient)
+        GL.glLightModeli(GL.GL_LIGHT_MODEL_LOCAL_VIEWER, int(state.local_viewer))
+        GL.glLightModeli(GL.GL_LIGHT_MODEL_TWO_SIDE, int(state.two_side))
+        GL.glLightModeli(
+            GL.GL_LIGHT_MODEL_COLOR_CONTROL,
+            GL.GL_SEPARATE_SPECULAR_COLOR if state.separate_specular else GL.GL_SINGLE_COLOR,
+        )
+        # Materials first with colour tracking off (glMaterial on a tracked
+        # property would be overridden); the colour array drives tracked ones.
+        GL.glDisable(GL.GL_COLOR_MATERIAL)
+        for face, mat in ((GL.GL_FRONT, state.front_material), (GL.GL_BACK, state.back_material)):
+            GL.glMaterialfv(face, GL.GL_AMBIENT, mat.ambient)
+            GL.glMaterialfv(face, GL.GL_DIFFUSE, mat.diffuse)
+            GL.glMaterialfv(face, GL.GL_SPECULAR, mat.specular)
+            GL.glMaterialfv(face, GL.GL_EMISSION, mat.emission)
+            GL.glMaterialf(face, GL.GL_SHININESS, mat.shininess)
+        GL.glColorMaterial(state.color_material_face, state.color_material_mode)
+        _enable(GL, GL.GL_COLOR_MATERIAL, state.color_material)
+        _enable(GL, GL.GL_NORMALIZE, state.normalize)
+        _enable(GL, GL.GL_RESCALE_NORMAL, state.rescale_normal)
+        # Mesa has no per-fragment lighting: GL_PER_FRAGMENT_GLFIXED replays as smooth
+        GL.glShadeModel(GL.GL_FLAT if state.shade_model == C.GL_FLAT else GL.GL_SMOOTH)
+
+    def _texgen(self, state: RenderState) -> None:
+        GL = self.GL
+        gens = dict(zip((c for c, _ in _TEXGEN_COORDS), state.texgen))
+        for coord, cap in _TEXGEN_COORDS:
+            gen = gens.get(coord)
+            if gen is None or not gen.enabled:
+                GL.glDisable(cap)
+                continue
+            if gen.mode != C.GL_SPHERE_MAP or coord in (C.GL_S, C.GL_T):
+                GL.glTexGeni(coord, GL.GL_TEXTURE_GEN_MODE, gen.mode)
+            GL.glTexGenfv(coord, GL.GL_OBJECT_PLANE, gen.object_plane)
+            GL.glTexGenfv(coord, GL.GL_EYE_PLANE, gen.eye_plane)
+            GL.glEnable(cap)
+
+    def _raster(self, state: RenderState) -> None:
+        GL = self.GL
+        GL.glViewport(*state.viewport)
+        _enable(GL, GL.GL_CULL_FACE, state.cull_face)
+        GL.glCullFace(state.cull_face_mode)
+        GL.glFrontFace(state.front_face)
+        _enable(GL, GL.GL_DEPTH_TEST, state.depth_test)
+        GL.glDepthFunc(state.depth_func)
+        GL.glDepthMask(GL.GL_TRUE if state.depth_mask else GL.GL_FALSE)
+        _enable(GL, GL.GL_BLEND, state.blend)
+        GL.glBlendFunc(state.blend_src, state.blend_dst)
+        GL.glPointSize(state.point_size)
+        GL.glLineWidth(state.line_width)
+
+    def _texture(self, tex: TextureState | None) -> None:
+        GL = self.GL
+        if tex is None:
+            GL.glDisable(GL.GL_TEXTURE_1D)
+            GL.glDisable(GL.GL_TEXTURE_2D)
+            return
+        GL.glBindTexture(tex.target, self._upload(tex))
+        GL.glTexParameteri(tex.target, GL.GL_TEXTURE_WRAP_S, tex.wrap_s)
+        GL.glTexParameteri(tex.target, GL.GL_TEXTURE_WRAP_T, tex.wrap_t)
+        GL.glTexParameteri(tex.target, GL.GL_TEXTURE_MIN_FILTER, tex.min_filter)
+        GL.glTexParameteri(tex.target, GL.GL_TEXTURE_MAG_FILTER, tex.mag_filter)
+        GL.glTexParameterfv(tex.target, GL.GL_TEXTURE_BORDER_COLOR, tex.border_color)
+        GL.glTexEnvi(GL.GL_TEXTURE_ENV, GL.GL_TEXTURE_ENV_MODE, tex.env_mode)
+        GL.glTexEnvfv(GL.GL_TEXTURE_ENV, GL.GL_TEXTURE_ENV_COLOR, tex.env_color)
+        other = GL.GL_TEXTURE_2D if tex.target == GL.GL_TEXTURE_1D else GL.GL_TEXTURE_1D
+        GL.glDisable(other)
+        GL.glEnable(tex.target)
+
+    def _upload(self, tex: TextureState) -> int:
+        """The GL texture object for ``tex``, uploaded once per (name, version)."""
+        GL = self.GL
+        cached = self._textures.get(tex.name)
+        if cached is not None and cached[0] == tex.version:
+            return cached[1]
+        if cached is not None:
+            GL.glDeleteTextures([cached[1]])
+        internal, client = _TEXTURE_FORMATS[tex.base_format]
+        gl_id = int(GL.glGenTextures(1))
+        GL.glBindTexture(tex.target, gl_id)
+        for level, image in enumerate(tex.levels):
+            texels = _texels(image.data)
+            h, w = texels.shape[:2]
+            if tex.target == C.GL_TEXTURE_1D:
+                GL.glTexImage1D(tex.target, level, internal, w, 0, client, GL.GL_UNSIGNED_BYTE, texels)
+            else:
+                GL.glTexImage2D(tex.target, level, internal, w, h, 0, client, GL.GL_UNSIGNED_BYTE, texels)
+        # the frame holds exactly the levels the min filter needs: say so, so GL
+        # sees the texture complete
+        GL.glTexParameteri(tex.target, GL.GL_TEXTURE_BASE_LEVEL, 0)
+        GL.glTexParameteri(tex.target, GL.GL_TEXTURE_MAX_LEVEL, len(tex.levels) - 1)
+        self._textures[tex.name] = (tex.version, gl_id)
+        return gl_id
+
+    def _arrays_and_draw(self, draw: Draw) -> None:
+        GL = self.GL
+        position = np.ascontiguousarray(draw.position, dtype=np.float32)
+        normal = np.ascontiguousarray(draw.normal, dtype=np.float32)
+        color = np.ascontiguousarray(draw.color, dtype=np.float32)
+        texcoord = np.ascontiguousarray(draw.texcoord, dtype=np.float32)
+        indices = np.ascontiguousarray(draw.indices, dtype=np.uint32)
+        for array in (GL.GL_VERTEX_ARRAY, GL.GL_NORMAL_ARRAY, GL.GL_COLOR_ARRAY, GL.GL_TEXTURE_COORD_ARRAY):
+            GL.glEnableClientState(array)
+        GL.glVertexPointer(4, GL.GL_FLOAT, 0, position)
+        GL.glNormalPointer(GL.GL_FLOAT, 0, normal)
+        GL.glColorPointer(4, GL.GL_FLOAT, 0, color)
+        GL.glTexCoordPointer(4, GL.GL_FLOAT, 0, texcoord)
+        GL.glDrawElements(_PRIMITIVES[draw.vertices_per_primitive], len(indices), GL.GL_UNSIGNED_INT, indices)
+
+
+def _enable(GL, cap: int, on: bool) -> None:  # noqa: N803 (the GL module)
+    (GL.glEnable if on else GL.glDisable)(cap)
+
+
+def _bytes(raw: object) -> bytes:
+    """glReadPixels' result (bytes or a numpy array, by PyOpenGL version) as bytes."""
+    if isinstance(raw, (bytes, bytearray)):
+        return bytes(raw)
+    return np.ascontiguousarray(raw).tobytes()

@@ -1,0 +1,246 @@
+"""A compatibility-profile GL context from PyOpenGL, for Mesa's own fixed function.
+
+This is the oracle's context: PyOpenGL on EGL's surfaceless platform
+(``EGL_PLATFORM_SURFACELESS_MESA``), ``eglBindAPI(EGL_OPENGL_API)`` and no
+profile attribute, which gives Mesa's compatibility profile (glLight,
+glMaterial, glTexEnv ... all real), rendering into an FBO with RGBA8 colour
+and DEPTH_COMPONENT24 depth renderbuffers.
+
+PyOpenGL picks its platform once, when ``OpenGL.platform`` is first imported,
+from ``PYOPENGL_PLATFORM``.  Importing this module sets that variable to
+``"egl"`` when nothing has imported PyOpenGL's platform yet, so **import this
+module before anything imports OpenGL.GL** in the process (and keep it out of
+``glfixed/__init__``, so that a user's own PyOpenGL + GLX program is not
+switched to EGL behind their back).  If PyOpenGL was already loaded with
+another platform, :func:`create_compat_context` raises
+:class:`~glfixed.errors.ContextError` saying so.
+
+The context does not stay current behind other code's back: every
+:class:`CompatContext` method that issues GL runs inside :meth:`CompatContext.current`,
+which makes it current and afterwards restores whatever EGL context was
+current before (a moderngl context, for instance), so the GPU backend and this
+one can live in the same thread.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import ctypes
+import os
+import sys
+from collections.abc import Iterator
+from typing import Any
+
+from glfixed.errors import ContextError
+
+EGL_PLATFORM_SURFACELESS_MESA = 0x31DD
+
+_INSTALL_HINT = (
+    "install PyOpenGL (pip install PyOpenGL) and Mesa's EGL (Debian: apt install libegl1 "
+    "libegl-mesa0 libgl1-mesa-dri)"
+)
+
+
+def _platform_name() -> str | None:
+    """Name of the platform PyOpenGL already chose, or None if it has not chosen."""
+    platform = sys.modules.get("OpenGL.platform")
+    if platform is None:
+        return None
+    chosen = getattr(platform, "PLATFORM", None)
+    return type(chosen).__name__ if chosen is not None else None
+
+
+if _platform_name() is None:
+    os.environ["PYOPENGL_PLATFORM"] = "egl"
+
+
+def _load() -> tuple[Any, Any]:
+    """Import PyOpenGL's EGL and GL modules, or raise ContextError saying why not."""
+    name = _platform_name()
+    if name is not None and "EGL" not in name.upper():
+        raise ContextError(
+            f"PyOpenGL was already imported with the {name} platform; the compatibility "
+            "context needs PYOPENGL_PLATFORM=egl. Import glfixed.contexts.compat (or "
+            "glfixed.backends.legacy) before anything imports OpenGL.GL, or run with "
+            "PYOPENGL_PLATFORM=egl in the environment."
+        )
+    try:
+        from OpenGL import EGL, GL
+    except ImportError as exc:
+        raise ContextError(f"PyOpenGL with EGL is not available ({exc}); {_INSTALL_HINT}") from exc
+    except Exception as exc:  # PyOpenGL raises assorted errors when libEGL/libGL is missing
+        raise ContextError(f"PyOpenGL could not load EGL/GL ({exc}); {_INSTALL_HINT}") from exc
+    return EGL, GL
+
+
+def _ptr(handle: Any) -> int:
+    """An EGL handle as an int (0 for EGL_NO_*), for comparisons."""
+    if handle is None:
+        return 0
+    return ctypes.cast(handle, ctypes.c_void_p).value or 0
+
+
+class CompatContext:
+    """A compatibility-profile context made current without a surface, plus an FBO."""
+
+    def __init__(self, width: int, height: int) -> None:
+        self.EGL, self.GL = _load()
+        EGL = self.EGL
+        self.width = int(width)
+        self.height = int(height)
+        self._fbo = 0
+        self._renderbuffers: list[int] = []
+        self.context = None
+        try:
+            self.display = EGL.eglGetPlatformDisplayEXT(
+                EGL_PLATFORM_SURFACELESS_MESA, EGL.EGL_DEFAULT_DISPLAY, None
+            )
+        except Exception as exc:
+            raise ContextError(
+                f"EGL has no surfaceless platform (eglGetPlatformDisplayEXT failed: {exc}); "
+                f"Mesa's EGL is needed: {_INSTALL_HINT}"
+            ) from exc
+        if not _ptr(self.display):
+            raise ContextError(f"EGL surfaceless display unavailable; {_INSTALL_HINT}")
+        major, minor = EGL.EGLint(), EGL.EGLint()
+        if not EGL.eglInitialize(self.display, ctypes.pointer(major), ctypes.pointer(minor)):
+            raise ContextError(f"eglInitialize failed on the surfaceless display; {_INSTALL_HINT}")
+        if not EGL.eglBindAPI(EGL.EGL_OPENGL_API):
+            raise ContextError("eglBindAPI(EGL_OPENGL_API) failed: this EGL offers no desktop OpenGL")
+        # EGL_SURFACE_TYPE defaults to WINDOW_BIT, which the surfaceless platform lacks
+        attrs = (EGL.EGLint * 5)(
+            EGL.EGL_RENDERABLE_TYPE, EGL.EGL_OPENGL_BIT, EGL.EGL_SURFACE_TYPE, EGL.EGL_PBUFFER_BIT, EGL.EGL_NONE
+        )
+        config = EGL.EGLConfig()
+        count = EGL.EGLint()
+        if not EGL.eglChooseConfig(self.display, attrs, ctypes.pointer(config), 1, ctypes.pointer(count)) or count.value < 1:
+            raise ContextError("EGL has no config with EGL_OPENGL_BIT (desktop OpenGL) on this system")
+        # no EGL_CONTEXT_OPENGL_PROFILE_MASK: Mesa then gives the compatibility profile
+        self.context = EGL.eglCreateContext(self.display, config, EGL.EGL_NO_CONTEXT, None)
+        if not _ptr(self.context):
+            raise ContextError("eglCreateContext failed: no compatibility-profile OpenGL context")
+        with self.current():
+            version = self.GL.glGetString(self.GL.GL_VERSION) or b""
+            if b"Compatibility" not in version and not version.startswith((b"1.", b"2.", b"3.0")):
+                raise ContextError(
+                    f"EGL gave a core-profile context ({version.decode(errors='replace')}); "
+                    "Mesa's fixed function needs a compatibility profile"
+                )
+            self._make_fbo()
+
+    @contextlib.contextmanager
+    def current(self) -> Iterator[None]:
+        """Make this context current (and its FBO bound); restore the previous one after."""
+        EGL = self.EGL
+        prev_ctx = EGL.eglGetCurrentContext()
+        if _ptr(prev_ctx) == _ptr(self.context):
+            yield
+            return
+        prev = (
+            EGL.eglGetCurrentDisplay(),
+            EGL.eglGetCurrentSurface(EGL.EGL_DRAW),
+            EGL.eglGetCurrentSurface(EGL.EGL_READ),
+            prev_ctx,
+        )
+        if not EGL.eglMakeCurrent(self.display, EGL.EGL_NO_SURFACE, EGL.EGL_NO_SURFACE, self.context):
+            raise ContextError("eglMakeCurrent failed for the compatibility context")
+        try:
+            if self._fbo:
+                self.GL.glBindFramebuffer(self.GL.GL_FRAMEBUFFER, self._fbo)
+            yield
+        finally:
+            # Another library's context was current: put it back.  None was: leave
+            # ours current (cheaper for the next call, harmless to others).
+            if _ptr(prev[3]):
+                try:
+                    EGL.eglMakeCurrent(*prev)
+                except Exception:  # noqa: BLE001
+                    # the previous context was destroyed while current (EGL
+                    # defers that until it is released): nothing to restore
+                    pass
+
+    def _make_fbo(self) -> None:
+        GL = self.GL
+        self._fbo = int(GL.glGenFramebuffers(1))
+        GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, self._fbo)
+        self._renderbuffers = [int(r) for r in GL.glGenRenderbuffers(2)]
+        for rb, fmt, attachment in (
+            (self._renderbuffers[0], GL.GL_RGBA8, GL.GL_COLOR_ATTACHMENT0),
+            (self._renderbuffers[1], GL.GL_DEPTH_COMPONENT24, GL.GL_DEPTH_ATTACHMENT),
+        ):
+            GL.glBindRenderbuffer(GL.GL_RENDERBUFFER, rb)
+            GL.glRenderbufferStorage(GL.GL_RENDERBUFFER, fmt, self.width, self.height)
+            GL.glFramebufferRenderbuffer(GL.GL_FRAMEBUFFER, attachment, GL.GL_RENDERBUFFER, rb)
+        status = GL.glCheckFramebufferStatus(GL.GL_FRAMEBUFFER)
+        if status != GL.GL_FRAMEBUFFER_COMPLETE:
+            raise ContextError(f"compatibility context FBO incomplete (status 0x{int(status):04X})")
+        GL.glDrawBuffer(GL.GL_COLOR_ATTACHMENT0)
+        GL.glReadBuffer(GL.GL_COLOR_ATTACHMENT0)
+
+    def _free_fbo(self) -> None:
+        GL = self.GL
+        if self._fbo:
+            GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, 0)
+            GL.glDeleteFramebuffers(1, [self._fbo])
+            GL.glDeleteRenderbuffers(len(self._renderbuffers), self._renderbuffers)
+        self._fbo = 0
+        self._renderbuffers = []
+
+    def resize(self, width: int, height: int) -> None:
+        """Reallocate the FBO at a new size (contents become undefined)."""
+        with self.current():
+            self._free_fbo()
+            self.width, self.height = int(width), int(height)
+            self._make_fbo()
+
+    def info(self) -> dict[str, str]:
+        """GL_VENDOR, GL_RENDERER and GL_VERSION of the compatibility context."""
+        GL = self.GL
+        with self.current():
+            return {
+                key: (GL.glGetString(enum) or b"").decode(errors="replace")
+                for key, enum in (("GL_VENDOR", GL.GL_VENDOR), ("GL_RENDERER", GL.GL_RENDERER), ("GL_VERSION", GL.GL_VERSION))
+            }
+
+    def release(self) -> None:
+        """Destroy the FBO and the context.  The display is left initialised: it is
+        shared by every context on the surfaceless platform in this process."""
+        if not _ptr(self.context):
+            return
+        EGL = self.EGL
+        with self.current():
+            self._free_fbo()
+        if _ptr(EGL.eglGetCurrentContext()) == _ptr(self.context):
+            EGL.eglMakeCurrent(self.display, EGL.EGL_NO_SURFACE, EGL.EGL_NO_SURFACE, EGL.EGL_NO_CONTEXT)
+        EGL.eglDestroyContext(self.display, self.context)
+        self.context = None
+
+
+def create_compat_context(width: int, height: int) -> CompatContext:
+    """A compatibility-profile context with a ``width`` x ``height`` RGBA8 + depth24 FBO.
+
+    Raises:
+        ContextError: PyOpenGL or Mesa's EGL is missing, or no compatibility
+            profile can be made; the message says what to install or do.
+    """
+    return CompatContext(width, height)
+
+
+_available: tuple[bool, str] | None = None
+
+
+def compat_available() -> tuple[bool, str]:
+    """(True, renderer) if a compatibility context can be made here, else (False, reason).
+
+    The probe runs once per process; tests use the reason for ``pytest.skip``.
+    """
+    global _available
+    if _available is None:
+        try:
+            ctx = create_compat_context(4, 4)
+        except ContextError as exc:
+            _available = (False, str(exc))
+        else:
+            _available = (True, ctx.info()["GL_RENDERER"])
+            ctx.release()
+    return _available
