@@ -5,7 +5,8 @@ The probe vertex V sits exactly on the centre of pixel (32, 32): the ortho
 projection is shifted so V's eye position maps there.  V is the shared vertex
 of four triangles, so the pixel takes V's colour alone (barycentric weight 1)
 both per vertex (Gouraud) and per fragment.  Expected values are written out
-per case from SEMANTICS.md section 1, not computed by glfixed.
+per case from SEMANTICS.md section 1, not computed by glfixed.  Alpha is the
+material's diffuse alpha (1 by default: GL's default diffuse is (0.8, 0.8, 0.8, 1)).
 """
 
 from __future__ import annotations
@@ -117,37 +118,37 @@ def half_vector_power(l_dir, v_dir, shininess):
 
 CASES = {
     # directional light straight on, default LIGHT0 and material: 0.2*0.2 + 0.8*1
-    "directional_default": (lit(lambda: light(0)), {}, [0.04 + 0.8] * 3 + [0.8]),
+    "directional_default": (lit(lambda: light(0)), {}, [0.04 + 0.8] * 3 + [1.0]),
     # directional at 60 degrees, red diffuse light: n.L = 0.5
     "directional_60": (
         lit(lambda: light(0, position=(0, SIN60, COS60, 0), diffuse=(1, 0, 0, 1))),
         {},
-        [0.04 + 0.8 * 0.5, 0.04, 0.04, 0.8],
+        [0.04 + 0.8 * 0.5, 0.04, 0.04, 1.0],
     ),
     # the textbook's attenuation: kc=2, kl=1, kq=0.5 at d=2 gives 1/6, and it scales
     # the light's ambient term as well
     "attenuation_one_sixth": (
         lit(lambda: light(0, position=(0, 0, 0, 1), ambient=(0.6, 0.6, 0.6, 1), kc=2.0, kl=1.0, kq=0.5)),
         {},
-        [0.04 + (0.2 * 0.6 + 0.8) / 6] * 3 + [0.8],
+        [0.04 + (0.2 * 0.6 + 0.8) / 6] * 3 + [1.0],
     ),
     # spotlight at the eye pointing 20 degrees off V: inside a 30-degree cone, exponent 2
     "spot_inside": (
         lit(lambda: light(0, position=(0, 0, 0, 1), spot_direction=(0, SIN20, -COS20), spot_cutoff=30.0, spot_exponent=2.0)),
         {},
-        [0.04 + 0.8 * COS20**2] * 3 + [0.8],
+        [0.04 + 0.8 * COS20**2] * 3 + [1.0],
     ),
     # 40 degrees off: outside the 30-degree cone, only the scene ambient is left
     "spot_outside": (
         lit(lambda: light(0, position=(0, 0, 0, 1), spot_direction=(0, math.sin(math.radians(40)), -math.cos(math.radians(40))), spot_cutoff=30.0)),
         {},
-        [0.04] * 3 + [0.8],
+        [0.04] * 3 + [1.0],
     ),
     # a spot cone on a directional light: -VP = (0, 0, -1) against the spot direction
     "spot_on_directional": (
         lit(lambda: light(0, position=(0, 0, 1, 0), spot_direction=(0, SIN20, -COS20), spot_cutoff=30.0, spot_exponent=3.0)),
         {},
-        [0.04 + 0.8 * COS20**3] * 3 + [0.8],
+        [0.04 + 0.8 * COS20**3] * 3 + [1.0],
     ),
     # two-sided lighting, a front face: the front material
     "two_side_front": (
@@ -157,7 +158,7 @@ CASES = {
             lambda: material(GL_BACK, diffuse=(0, 0, 1, 1), ambient=(0, 0, 0, 1)),
         ),
         {},
-        [0.84, 0.84, 0.84, 0.8],
+        [0.84, 0.84, 0.84, 1.0],
     ),
     # a back face (clockwise) whose normal points away: lit with -n and the BACK material
     "two_side_back": (
@@ -173,7 +174,7 @@ CASES = {
     "one_side_back": (
         lit(lambda: light(0)),
         {"normal": (0.0, 0.0, -1.0), "clockwise": True},
-        [0.04, 0.04, 0.04, 0.8],
+        [0.04, 0.04, 0.04, 1.0],
     ),
     # separate specular: the specular sum is added after (absent) texturing
     "separate_specular": (
@@ -184,31 +185,31 @@ CASES = {
         ),
         {},
         [0.04 + 0.1 + 0.5 * half_vector_power((0, SIN60, COS60), (0, 0, 1), 4),
-         0.04 + 0.1 + 0.25 * half_vector_power((0, SIN60, COS60), (0, 0, 1), 4), 0.04 + 0.1, 0.2],
+         0.04 + 0.1 + 0.25 * half_vector_power((0, SIN60, COS60), (0, 0, 1), 4), 0.04 + 0.1, 1.0],
     ),
     # shininess 0: (n.h)^0 = 1 even though n.h < 1
     "shininess_zero": (
         lit(lambda: light(0, position=(0, SIN60, COS60, 0)), lambda: material(specular=(0.1, 0.1, 0.1, 1), diffuse=(0.2, 0.2, 0.2, 1))),
         {},
-        [0.04 + 0.1 + 0.1] * 3 + [0.2],
+        [0.04 + 0.1 + 0.1] * 3 + [1.0],
     ),
     # a light behind the surface gives no specular (f = 0), even with shininess 0
     "light_behind_no_specular": (
         lit(lambda: light(0, position=(0, 0, -1, 0)), lambda: material(specular=(1, 1, 1, 1))),
         {},
-        [0.04] * 3 + [0.8],
+        [0.04] * 3 + [1.0],
     ),
     # emission only: no light enabled, no scene ambient
     "emission_only": (
         lit(lambda: glLightModelfv(GL_LIGHT_MODEL_AMBIENT, (0, 0, 0, 1)), lambda: material(emission=(0.3, 0.5, 0.7, 1))),
         {},
-        [0.3, 0.5, 0.7, 0.8],
+        [0.3, 0.5, 0.7, 1.0],
     ),
     # scene ambient only
     "scene_ambient_only": (
         lit(lambda: glLightModelfv(GL_LIGHT_MODEL_AMBIENT, (0.5, 0.25, 1.0, 1)), lambda: material(ambient=(0.4, 0.8, 0.6, 1))),
         {},
-        [0.2, 0.2, 0.6, 0.8],
+        [0.2, 0.2, 0.6, 1.0],
     ),
     # COLOR_MATERIAL with AMBIENT_AND_DIFFUSE: the current colour is ambient and diffuse
     "color_material": (
@@ -220,7 +221,7 @@ CASES = {
     "color_material_emission": (
         lit(lambda: glColorMaterial(GL_FRONT, GL_EMISSION), lambda: glEnable(GL_COLOR_MATERIAL)),
         {"color": (0.1, 0.2, 0.3, 1.0)},
-        [0.04 + 0.1, 0.04 + 0.2, 0.04 + 0.3, 0.8],
+        [0.04 + 0.1, 0.04 + 0.2, 0.04 + 0.3, 1.0],
     ),
     # local viewer off: v = (0, 0, 1) whatever the position; V is off axis
     "infinite_viewer": (
@@ -252,13 +253,13 @@ CASES = {
     "eight_lights": (
         lit(*[lambda i=i: light(i, diffuse=(0.1, 0.05, 0.02 * i, 1), position=(0, 0, 1, 0)) for i in range(8)]),
         {},
-        [0.04 + 0.8 * 0.8, 0.04 + 0.8 * 0.4, 0.04 + 0.8 * 0.02 * 28, 0.8],
+        [0.04 + 0.8 * 0.8, 0.04 + 0.8 * 0.4, 0.04 + 0.8 * 0.02 * 28, 1.0],
     ),
     # sums over 1 clamp to 1 per channel
     "clamped": (
         lit(lambda: light(0, diffuse=(3, 0.5, 1, 1)), lambda: material(emission=(0.5, 0, 0, 1))),
         {},
-        [1.0, 0.04 + 0.4, 0.84, 0.8],
+        [1.0, 0.04 + 0.4, 0.84, 1.0],
     ),
 }
 
