@@ -34,8 +34,9 @@ class Context:
     def flush(self) -> None:
         """Hand the commands recorded since the last flush to the backend."""
         commands = self.tracker.take_commands()
-        if commands:
-            self.backend.execute(Frame(self.width, self.height, commands))
+        deleted = self.tracker.textures.take_deleted()
+        if commands or deleted:
+            self.backend.execute(Frame(self.width, self.height, commands, deleted_textures=deleted))
 
     def read_color(self) -> np.ndarray:
         """The colour buffer, (height, width, 4) uint8, row 0 at the bottom (GL order)."""

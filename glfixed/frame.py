@@ -228,6 +228,9 @@ class Frame:
     width: int
     height: int
     commands: list[Clear | Draw] = field(default_factory=list)
+    #: texture names glDeleteTextures freed since the last frame: a backend drops
+    #: what it cached for them (a later texture may reuse the name)
+    deleted_textures: tuple[int, ...] = ()
 
     @property
     def draws(self) -> list[Draw]:

@@ -14,6 +14,7 @@ import pytest
 from glfixed.contexts.compat import compat_available  # before anything imports OpenGL.GL
 from glfixed.context import Context
 from glfixed.gl import *  # noqa: F403
+from glfixed.glu import gluBuild2DMipmaps
 from glfixed.gl import _current
 
 

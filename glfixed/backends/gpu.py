@@ -556,6 +556,10 @@ class GpuBackend:
         """Run the frame's Clear and Draw commands, in order."""
         if self._own_fbo and (frame.width, frame.height) != (self.width, self.height):
             self.resize(frame.width, frame.height)
+        for name in frame.deleted_textures:
+            cached = self._textures.pop(name, None)
+            if cached is not None:
+                cached[1].release()
         self.fbo.use()
         self._raster_state = None  # someone else may have used the context
         for command in frame.commands:

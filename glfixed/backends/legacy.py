@@ -114,6 +114,10 @@ class LegacyBackend:
                 if reason:
                     raise UnsupportedByMesa(reason)
         with ctx.current():
+            for name in frame.deleted_textures:
+                cached = self._textures.pop(name, None)
+                if cached is not None:
+                    self.GL.glDeleteTextures([cached[1]])
             for command in frame.commands:
                 if isinstance(command, Clear):
                     self._clear(command)
