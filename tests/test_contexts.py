@@ -1,0 +1,114 @@
+"""Headless contexts: EGL (default), OSMesa, the errors when either is missing,
+and a non-editable install that finds its shaders."""
+
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+import sysconfig
+import textwrap
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import glfixed
+from glfixed.contexts import headless
+from glfixed.errors import ContextError
+from glfixed.gl import *  # noqa: F403
+from glfixed.glu import gluNewQuadric, gluSphere
+
+REPO = Path(__file__).resolve().parent.parent
+
+
+def lit_sphere(ctx) -> np.ndarray:
+    glEnable(GL_LIGHTING)
+    glEnable(GL_LIGHT0)
+    glEnable(GL_DEPTH_TEST)
+    glLightfv(GL_LIGHT0, GL_POSITION, (1, 1, 1, 0))
+    glMaterialfv(GL_FRONT, GL_SPECULAR, (1, 1, 1, 1))
+    glMaterialf(GL_FRONT, GL_SHININESS, 30)
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT)
+    gluSphere(gluNewQuadric(), 0.8, 32, 16)
+    return ctx.read_color()
+
+
+def test_egl_is_the_default():
+    ctx = glfixed.create_context(32, 32)
+    try:
+        assert ctx.backend_name == "egl"
+        assert b"llvmpipe" in glGetString(GL_RENDERER) or b"glfixed" in glGetString(GL_RENDERER)
+    finally:
+        ctx.release()
+
+
+def test_osmesa_renders_the_same_image_as_egl():
+    try:
+        osmesa = glfixed.create_context(64, 64, backend="osmesa")
+    except ContextError as error:
+        pytest.skip(f"OSMesa unavailable: {error}")
+    try:
+        from_osmesa = lit_sphere(osmesa)
+    finally:
+        osmesa.release()
+    egl = glfixed.create_context(64, 64, backend="egl")
+    try:
+        from_egl = lit_sphere(egl)
+    finally:
+        egl.release()
+    assert (from_egl[..., 0] > 0).sum() > 1000  # the sphere is there
+    assert np.array_equal(from_osmesa, from_egl)
+
+
+def test_missing_osmesa_names_the_package(monkeypatch):
+    def no_library(name, *args, **kwargs):
+        raise OSError(f"{name}: cannot open shared object file: No such file or directory")
+
+    monkeypatch.setattr(headless.ctypes, "CDLL", no_library)
+    with pytest.raises(ContextError, match="libosmesa6"):
+        glfixed.create_context(8, 8, backend="osmesa")
+
+
+def test_no_platform_at_all_says_what_to_install(monkeypatch):
+    def fail(*args, **kwargs):
+        raise Exception("eglGetDisplay failed")
+
+    monkeypatch.setattr(headless.moderngl, "create_context", fail)
+    monkeypatch.setattr(headless.ctypes, "CDLL", lambda *a, **k: (_ for _ in ()).throw(OSError("not found")))
+    with pytest.raises(ContextError) as info:
+        glfixed.create_context(8, 8)
+    message = str(info.value)
+    assert "libegl-mesa0" in message and "libosmesa6" in message and "backend='cpu'" in message
+
+
+def test_unknown_backend_is_a_clear_error():
+    with pytest.raises(ValueError, match="unknown backend 'vulkan'"):
+        glfixed.create_context(8, 8, backend="vulkan")
+
+
+def test_non_editable_install_in_a_fresh_venv(tmp_path):
+    """``pip install .`` into a new virtual environment: the package and its shaders
+    come from that environment's site-packages, and it renders.  The dependencies
+    (moderngl, numpy, ...) are borrowed from the test environment through a path
+    entry; pip builds the wheel in its usual isolated build environment."""
+    venv = tmp_path / "venv"
+    subprocess.run([sys._base_executable, "-m", "venv", str(venv)], check=True)
+    python = venv / "bin" / "python"
+    site = Path(subprocess.run([python, "-c", "import sysconfig; print(sysconfig.get_paths()['purelib'])"],
+                               check=True, capture_output=True, text=True).stdout.strip())
+    (site / "borrowed_dependencies.pth").write_text(sysconfig.get_paths()["purelib"] + "\n")
+    subprocess.run([python, "-m", "pip", "install", "-q", "--no-deps", str(REPO)],
+                   check=True, cwd=tmp_path, env={**os.environ, "PIP_DISABLE_PIP_VERSION_CHECK": "1"})
+    script = textwrap.dedent("""
+        import glfixed
+        from glfixed.gl import *
+        assert "site-packages" in glfixed.__file__ and "venv" in glfixed.__file__, glfixed.__file__
+        ctx = glfixed.create_context(16, 16, backend="egl")
+        glColor3f(1, 0.5, 0)
+        glBegin(GL_TRIANGLES); glVertex2f(-1, -1); glVertex2f(3, -1); glVertex2f(-1, 3); glEnd()
+        print(glfixed.__file__, tuple(int(c) for c in ctx.image()[8, 8]))
+    """)
+    out = subprocess.run([python, "-c", script], check=True, capture_output=True, text=True, cwd=tmp_path)
+    assert out.stdout.strip().endswith("(255, 128, 0, 255)"), out.stdout + out.stderr
+    assert (site / "glfixed" / "shaders" / "fixed.glsl").is_file()
