@@ -3,8 +3,8 @@
 glfixed extension: ``glBumpMapTextureGLFIXED(name, scale)`` names a LUMINANCE
 texture as the height map and ``glEnable(GL_BUMP_MAP_GLFIXED)`` turns it on;
 the lighting is evaluated per fragment (``glShadeModel(GL_PER_FRAGMENT_GLFIXED)``).
-The height map here is a grid of round bumps.  Headless by default: writes
-out/bump_map.png.
+The height map here is a grid of round bumps.  Runs in a window; headless (``GLFIXED_GLUT=headless``, what ``make demo`` does)
+it writes out/bump_map_000.png.
 """
 
 import numpy as np

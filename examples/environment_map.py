@@ -2,7 +2,8 @@
 
 GL_SPHERE_MAP generates (s, t) from the eye-space reflection vector; the
 texture is a sphere-map picture of a surrounding scene (sky above a
-checkered floor), computed here.  Headless by default: writes out/environment_map.png.
+checkered floor), computed here.  Runs in a window; headless (``GLFIXED_GLUT=headless``, what ``make demo`` does)
+it writes out/environment_map_000.png.
 """
 
 import numpy as np

@@ -1,7 +1,8 @@
 """Example 7-4: a procedural 256 x 256 checkerboard on two quads (DECAL, NEAREST, REPEAT).
 
 One quad faces the viewer, the other is tilted 45 degrees away (the classic
-Red Book ``checker.c`` layout).  Headless by default: writes out/ex7_4_checker_quads.png.
+Red Book ``checker.c`` layout).  Runs in a window; headless (``GLFIXED_GLUT=headless``, what ``make demo`` does)
+it writes out/ex7_4_checker_quads_000.png.
 """
 
 from glfixed.gl import *  # noqa: F403

@@ -1,7 +1,8 @@
 """Example 7-6: a cube with six image textures, turned with the x/y/z and X/Y/Z keys.
 
 The face images (a colour and a digit each) come from assets/make_assets.py.
-Headless by default, at a fixed rotation: writes out/ex7_6_textured_cube.png.
+Runs in a window; headless (``GLFIXED_GLUT=headless``, what ``make demo`` does) at a fixed rotation
+it writes out/ex7_6_textured_cube_000.png.
 """
 
 import sys

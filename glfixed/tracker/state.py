@@ -399,6 +399,11 @@ class Tracker:
             self._close_batch()
             self.commands.append(Clear(color=color, depth=depth))
 
+    def pending_commands(self) -> list[Clear | Draw]:
+        """The commands recorded since the last flush, left in place (a viewer reads them)."""
+        self._close_batch()
+        return list(self.commands)
+
     def take_commands(self) -> list[Clear | Draw]:
         self._close_batch()
         commands, self.commands = self.commands, []
