@@ -25,6 +25,7 @@ class CpuBackend:
         """Run the frame's clears and draws, in order."""
         if (frame.width, frame.height) != (self.width, self.height):
             self.resize(frame.width, frame.height)
+        self._renderer.forget_textures(frame.deleted_textures)
         for cmd in frame.commands:
             if isinstance(cmd, Clear):
                 self._fb.clear(cmd.color, cmd.depth)

@@ -118,6 +118,12 @@ class DrawRenderer:
         self.fb = fb
         self._levels: dict[tuple[int, int], list[np.ndarray]] = {}
 
+    def forget_textures(self, names) -> None:
+        """Drop the expansions of deleted textures."""
+        if names:
+            gone = set(names)
+            self._levels = {key: v for key, v in self._levels.items() if key[0] not in gone}
+
     def _texture(self, draw: Draw) -> PreparedTexture:
         tex = draw.state.texture
         key = (tex.name, tex.version)
