@@ -4,14 +4,19 @@ Three faces over one state tracker:
 
 * ``glfixed.gl`` / ``glfixed.glu`` / ``glfixed.glut``: the GL 1.x API with
   PyOpenGL's names, for legacy programs;
-* the scene API (:class:`Renderer`, :class:`Light`, :class:`Material`,
-  :class:`Mesh`, :class:`Camera`) for scripts;
+* the scene API (:class:`Renderer`, :class:`Scene`, :class:`Light`,
+  :class:`Material`, :class:`Mesh`, :class:`Camera`) for scripts;
 * :func:`create_context` to pick the backend: GPU shaders on Mesa (EGL or
   OSMesa), the numpy CPU reference, or Mesa's legacy fixed function.
 """
 
 from glfixed.context import BACKENDS, Context, create_context
 from glfixed.errors import ContextError, GLError
+from glfixed.renderer import Renderer
+from glfixed.scene import Camera, Light, Material, Mesh, Scene
 
-__all__ = ["BACKENDS", "Context", "ContextError", "GLError", "create_context"]
+__all__ = [
+    "BACKENDS", "Camera", "Context", "ContextError", "GLError", "Light", "Material", "Mesh",
+    "Renderer", "Scene", "create_context",
+]
 __version__ = "0.1.0"
