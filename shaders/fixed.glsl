@@ -49,6 +49,21 @@ uniform mat4 u_mvp;
 uniform mat4 u_modelview;
 uniform mat3 u_normal_matrix;   // inverse-transpose of the modelview 3x3 (x rescale)
 uniform mat4 u_texture_matrix;
+uniform float u_point_size;  // > 0 only in GL_POINTS draws: the rasterized (whole) size
+uniform vec4 u_viewport;     // GL's (x, y, width, height)
+
+// GL 2.1 section 3.4: a non-antialiased point of odd width is centred on
+// (floor(xw) + 1/2, floor(yw) + 1/2), of even width on (floor(xw + 1/2), floor(yw + 1/2)).
+// Core-profile points centre on the vertex itself, so move the vertex there.
+vec4 snap_point(vec4 clip) {
+    // the viewport transform in the order Mesa's draw module does it, so that
+    // points exactly on a tie round the same way
+    vec2 scale = u_viewport.zw * 0.5;
+    vec2 translate = u_viewport.xy + scale;
+    vec2 win = clip.xy * (1.0 / clip.w) * scale + translate;
+    vec2 centre = mod(u_point_size, 2.0) == 1.0 ? floor(win) + 0.5 : floor(win + 0.5);
+    return vec4((centre - translate) / scale * clip.w, clip.zw);
+}
 
 #if LIT_PER_FRAGMENT
 out vec4 v_eye;
@@ -74,6 +89,9 @@ void main() {
     n = safe_normalize(n);
 #endif
     gl_Position = u_mvp * in_position;
+    if (u_point_size > 0.0) {
+        gl_Position = snap_point(gl_Position);
+    }
 
 #if LIT_PER_FRAGMENT
     v_eye = eye;

@@ -112,3 +112,23 @@ def test_non_editable_install_in_a_fresh_venv(tmp_path):
     out = subprocess.run([python, "-c", script], check=True, capture_output=True, text=True, cwd=tmp_path)
     assert out.stdout.strip().endswith("(255, 128, 0, 255)"), out.stdout + out.stderr
     assert (site / "glfixed" / "shaders" / "fixed.glsl").is_file()
+
+
+def test_two_gpu_contexts_keep_their_own_framebuffers():
+    a = glfixed.create_context(16, 16, backend="egl")
+    glClearColor(1, 0, 0, 1)
+    glClear(GL_COLOR_BUFFER_BIT)
+    b = glfixed.create_context(24, 24, backend="egl")  # now current
+    glClearColor(0, 1, 0, 1)
+    glClear(GL_COLOR_BUFFER_BIT)
+    try:
+        assert tuple(a.read_color()[0, 0]) == (255, 0, 0, 255)
+        assert tuple(b.read_color()[0, 0]) == (0, 255, 0, 255)
+        a.make_current()
+        glClearColor(0, 0, 1, 1)
+        glClear(GL_COLOR_BUFFER_BIT)
+        assert tuple(a.read_color()[0, 0]) == (0, 0, 255, 255)
+        assert tuple(b.read_color()[0, 0]) == (0, 255, 0, 255)
+    finally:
+        a.release()
+        b.release()

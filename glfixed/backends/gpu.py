@@ -10,6 +10,7 @@ only when the draw's state snapshot changes.  Matrices are per-draw uniforms.
 
 from __future__ import annotations
 
+import functools
 import math
 from collections import OrderedDict
 from typing import Any
@@ -77,6 +78,12 @@ def _color_material_flags(state: RenderState) -> dict[str, bool]:
 
 def _is_nearest(tex: TextureState) -> bool:
     return tex.mag_filter == gl.GL_NEAREST and tex.min_filter in _NEAREST_MIN
+
+
+def point_width(size: float) -> float:
+    """The whole width a non-antialiased point rasterizes at: the nearest integer,
+    halves rounding down as Mesa's legacy pipeline does (2.5 -> 2), at least 1."""
+    return float(max(1, math.ceil(size - 0.5)))
 
 
 def _wrap_plan(wrap: int, tex: TextureState) -> tuple[int, str]:
@@ -297,7 +304,7 @@ class _Program:
         self.block_size = block.size if block is not None else 0
         self.uniforms = {
             name: self.program[name]
-            for name in ("u_mvp", "u_modelview", "u_normal_matrix", "u_texture_matrix")
+            for name in ("u_mvp", "u_modelview", "u_normal_matrix", "u_texture_matrix", "u_point_size", "u_viewport")
             if self.program.get(name, None) is not None
         }
         for name, unit in (("u_texture", TEXTURE_UNIT), ("u_bump", BUMP_UNIT)):
@@ -307,6 +314,22 @@ class _Program:
 
     def release(self) -> None:
         self.program.release()
+
+
+def _in_context(method):
+    """Make the backend's GL context current before the method runs: a process may
+    hold several glfixed contexts, and GL commands go to whichever is current.
+
+    It stays current afterwards.  (glcontext's ``__exit__`` restores a single
+    saved context, so nested ``with ctx:`` blocks would leave none current.)
+    """
+
+    @functools.wraps(method)
+    def wrapper(self, *args, **kwargs):
+        self.ctx.__enter__()
+        return method(self, *args, **kwargs)
+
+    return wrapper
 
 
 class GpuBackend:
@@ -324,6 +347,10 @@ class GpuBackend:
     def __init__(self, ctx: moderngl.Context, width: int, height: int,
                  framebuffer: moderngl.Framebuffer | None = None) -> None:
         self.ctx = ctx
+        self._setup(width, height, framebuffer)
+
+    @_in_context
+    def _setup(self, width: int, height: int, framebuffer: moderngl.Framebuffer | None) -> None:
         self.width = int(width)
         self.height = int(height)
         self._own_fbo = framebuffer is None
@@ -331,7 +358,7 @@ class GpuBackend:
         self.fbo = framebuffer if framebuffer is not None else self._make_fbo()
         self._programs: dict[tuple, _Program] = {}
         self._key_state: tuple[RenderState, _Program] | None = None  # last lookup
-        self._ubo = ctx.buffer(reserve=BLOCK_SIZE)
+        self._ubo = self.ctx.buffer(reserve=BLOCK_SIZE)
         self._block_state: RenderState | None = None
         self._raster_state: RenderState | None = None
         self._textures: dict[int, tuple[int, moderngl.Texture]] = {}
@@ -356,6 +383,7 @@ class GpuBackend:
                 part.release()
             self._fbo_parts = []
 
+    @_in_context
     def resize(self, width: int, height: int) -> None:
         """Reallocate the framebuffer (contents become undefined)."""
         self.width, self.height = int(width), int(height)
@@ -410,7 +438,7 @@ class GpuBackend:
             ctx.blend_equation = moderngl.FUNC_ADD
         self.fbo.depth_mask = bool(state.depth_mask)
         self.fbo.viewport = tuple(int(v) for v in state.viewport)
-        ctx.point_size = float(state.point_size)
+        ctx.point_size = point_width(state.point_size)
         ctx.line_width = float(state.line_width)
         self._raster_state = state
 
@@ -516,6 +544,7 @@ class GpuBackend:
             fbo.color_mask = (False, False, False, False)
             fbo.clear(*color, depth=depth)
             fbo.color_mask = saved_color_mask
+            fbo.use()  # moderngl 5 sends a restored colour mask to GL only on use()
         else:
             fbo.clear(*color, depth=depth)
         fbo.depth_mask = saved_depth_mask
@@ -540,6 +569,10 @@ class GpuBackend:
             u["u_normal_matrix"].write(_mat_bytes(normal_matrix(mv, state.rescale_normal, state.normalize)))
         if "u_texture_matrix" in u:
             u["u_texture_matrix"].write(_mat_bytes(draw.texture_matrix))
+        if "u_point_size" in u:
+            points = draw.vertices_per_primitive == POINTS
+            u["u_point_size"].value = point_width(state.point_size) if points else 0.0
+            u["u_viewport"].value = tuple(float(v) for v in state.viewport)
         if prog.defines.get("TEXTURE"):
             self._bind_texture(state.texture, TEXTURE_UNIT)
         if prog.defines.get("BUMP"):
@@ -552,6 +585,7 @@ class GpuBackend:
                 self._release_mesh(mesh)
         self.stats["draws"] += 1
 
+    @_in_context
     def execute(self, frame: Frame) -> None:
         """Run the frame's Clear and Draw commands, in order."""
         if self._own_fbo and (frame.width, frame.height) != (self.width, self.height):
@@ -570,11 +604,13 @@ class GpuBackend:
 
     # -- reading -------------------------------------------------------------
 
+    @_in_context
     def read_color(self) -> np.ndarray:
         """The colour buffer as (height, width, 4) uint8, row 0 at the bottom."""
         data = self.fbo.read(viewport=(0, 0, self.width, self.height), components=4, alignment=1)
         return np.frombuffer(data, dtype=np.uint8).reshape(self.height, self.width, 4).copy()
 
+    @_in_context
     def read_depth(self) -> np.ndarray:
         """The depth buffer as (height, width) float32 in [0, 1], row 0 at the bottom."""
         data = self.fbo.read(viewport=(0, 0, self.width, self.height), components=1,
@@ -586,6 +622,7 @@ class GpuBackend:
         info = self.ctx.info
         return {k: str(info.get(k, "")) for k in ("GL_VENDOR", "GL_RENDERER", "GL_VERSION")}
 
+    @_in_context
     def release(self) -> None:
         """Free every GL object the backend created."""
         for mesh in self._meshes.values():

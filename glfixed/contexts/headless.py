@@ -50,6 +50,8 @@ class OSMesaLoader:
         lib.OSMesaGetProcAddress.restype = ctypes.c_void_p
         lib.OSMesaGetProcAddress.argtypes = [ctypes.c_char_p]
         lib.OSMesaDestroyContext.argtypes = [ctypes.c_void_p]
+        lib.OSMesaGetCurrentContext.restype = ctypes.c_void_p
+        self._saved: list[int | None] = []
         attributes = (ctypes.c_int * 11)(
             self.OSMESA_FORMAT, self.OSMESA_RGBA, self.OSMESA_PROFILE, self.OSMESA_CORE_PROFILE,
             self.OSMESA_CONTEXT_MAJOR_VERSION, 3, self.OSMESA_CONTEXT_MINOR_VERSION, 3, 0, 0, 0)
@@ -60,6 +62,19 @@ class OSMesaLoader:
         self._buffer = (ctypes.c_ubyte * 4)()
         if not lib.OSMesaMakeCurrent(self.handle, self._buffer, self.GL_UNSIGNED_BYTE, 1, 1):
             raise ContextError("OSMesaMakeCurrent failed; " + OSMESA_HELP)
+
+    def __enter__(self) -> OSMesaLoader:
+        """Make this context current (moderngl enters its context around GL work)."""
+        self._saved.append(self.lib.OSMesaGetCurrentContext())
+        self.lib.OSMesaMakeCurrent(self.handle, self._buffer, self.GL_UNSIGNED_BYTE, 1, 1)
+        return self
+
+    def __exit__(self, *exc) -> None:
+        previous = self._saved.pop() if self._saved else None
+        if previous and previous != self.handle:
+            # OSMesa needs a buffer to make a context current; glfixed's own OSMesa
+            # contexts never draw to it, so this loader's buffer serves
+            self.lib.OSMesaMakeCurrent(previous, self._buffer, self.GL_UNSIGNED_BYTE, 1, 1)
 
     def load_opengl_function(self, name: str) -> int:
         return self.lib.OSMesaGetProcAddress(name.encode()) or 0
