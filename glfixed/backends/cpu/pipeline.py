@@ -79,6 +79,7 @@ def _vertex_stage(draw: Draw, per_fragment: bool, two_side_lit: bool) -> tuple[_
     if st.lighting and per_fragment:
         lay.add("eye", eye)
         lay.add("nrm", nrm)
+        lay.add("nlen", np.linalg.norm(nrm, axis=1, keepdims=True))
         lay.add("col", color)
     else:
         if st.lighting:
@@ -251,9 +252,12 @@ class _Frags:
 
         back = ~self.front[prim]
         if "eye" in lay.slots:
-            eye, nrm, col = interp("eye"), normalize(interp("nrm")), interp("col")
+            # the direction and the length of the normal interpolate separately: unit
+            # normals stay unit across a triangle, and a constant normal, unit or not
+            # (no GL_NORMALIZE), lights a fragment exactly as it lights a vertex
+            eye, nrm, col = interp("eye"), normalize(interp("nrm")) * interp("nlen"), interp("col")
             if st.bump_map is not None and self.draw.vertices_per_primitive == TRIANGLES:
-                nrm = normalize(self._bump(lam, corner, nrm))
+                nrm = normalize(self._bump(lam, corner, normalize(nrm)))
             primary = np.empty((len(prim), 4))
             secondary = np.empty((len(prim), 3))
             use_back = back if (st.two_side and self.draw.vertices_per_primitive == TRIANGLES) else np.zeros_like(back)
