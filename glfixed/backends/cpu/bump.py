@@ -1,11 +1,14 @@
 """Bump mapping (the GL_BUMP_MAP_GLFIXED extension, Figure 7-11), per fragment.
 
-Blinn's perturbation (1978): with the surface P(s, t), its normal N and the
-height h(s, t) = bump_scale * (first channel of the height map),
+Blinn's perturbation (1978): the surface P(s, t) displaced along its normal
+by h(s, t) = bump_scale * (first channel of the height map) has the normal
+P_s x P_t + h_s (N x P_t) - h_t (N x P_s); divided by |P_s x P_t|, with N the
+unit (interpolated) normal:
 
-    N' = N + (h_s (N x P_t) - h_t (N x P_s)) / |N|
+    N' = N + o (h_s (N x P_t) - h_t (N x P_s)) / |P_s x P_t|
 
-where P_s, P_t are the eye-space tangents dP/ds, dP/dt of the triangle
+(o = +1 when P_s x P_t points along N, else -1), where P_s, P_t are the
+eye-space tangents dP/ds, dP/dt of the triangle
 (solved from its corners' eye positions and texture coordinates s/q, t/q),
 and h_s, h_t are central differences of the bilinearly filtered level 0 of
 the height map one texel apart (in units of s and t), using the map's wrap
@@ -39,7 +42,7 @@ def perturb(
     normal: np.ndarray, p_s: np.ndarray, p_t: np.ndarray, s: np.ndarray, t: np.ndarray,
     height_map: TextureState, scale: float, levels: list[np.ndarray] | None = None,
 ) -> np.ndarray:
-    """Perturbed (not normalised) normals, (F, 3)."""
+    """Perturbed (not normalised) normals, (F, 3), of unit ``normal``."""
     pt = PreparedTexture(_linear(height_map), levels)
     h, w = pt.levels[0].shape[:2]
     mag = np.full(len(s), -1.0)  # level 0, LINEAR
@@ -49,10 +52,12 @@ def perturb(
 
     h_s = (height(s + 1.0 / w, t) - height(s - 1.0 / w, t)) * (w / 2.0)
     h_t = (height(s, t + 1.0 / h) - height(s, t - 1.0 / h)) * (h / 2.0)
-    length = np.linalg.norm(normal, axis=1, keepdims=True)
-    length = np.where(length == 0.0, 1.0, length)
-    d = (h_s[:, None] * np.cross(normal, p_t) - h_t[:, None] * np.cross(normal, p_s)) / length
-    return normal + d
+    geometric = np.cross(p_s, p_t)
+    area = np.linalg.norm(geometric, axis=1, keepdims=True)
+    orient = np.where(np.sum(geometric * normal, axis=1, keepdims=True) < 0.0, -1.0, 1.0)
+    d = (h_s[:, None] * np.cross(normal, p_t) - h_t[:, None] * np.cross(normal, p_s)) * orient
+    # no texture-coordinate change across the triangle: no tangent frame, no bump
+    return normal + np.where(area > 0.0, d / np.where(area > 0.0, area, 1.0), 0.0)
 
 
 def _linear(tex: TextureState) -> TextureState:

@@ -257,7 +257,8 @@ class _Frags:
             # (no GL_NORMALIZE), lights a fragment exactly as it lights a vertex
             eye, nrm, col = interp("eye"), normalize(interp("nrm")) * interp("nlen"), interp("col")
             if st.bump_map is not None and self.draw.vertices_per_primitive == TRIANGLES:
-                nrm = normalize(self._bump(lam, corner, normalize(nrm)))
+                length = np.linalg.norm(nrm, axis=1, keepdims=True)
+                nrm = normalize(self._bump(lam, corner, normalize(nrm))) * length
             primary = np.empty((len(prim), 4))
             secondary = np.empty((len(prim), 3))
             use_back = back if (st.two_side and self.draw.vertices_per_primitive == TRIANGLES) else np.zeros_like(back)
