@@ -24,88 +24,17 @@ from glfixed.frame import (
     Clear,
     Draw,
     Frame,
-    LightState,
-    MaterialState,
     RenderState,
     TextureImage,
     TextureState,
 )
-from glfixed.tracker import defaults as D
 
-W = H = 8
+import frames
+
+W, H = frames.WIDTH, frames.HEIGHT  # the viewport frames.state() gives
 BLACK = (0.0, 0.0, 0.0, 0.0)
 
-# -- frame building from the one table of defaults -----------------------------
-
-
-def make_light(i: int = 0, **kw) -> LightState:
-    d = D.light_defaults(i)
-    base = dict(
-        enabled=True,
-        ambient=d[C.GL_AMBIENT],
-        diffuse=d[C.GL_DIFFUSE],
-        specular=d[C.GL_SPECULAR],
-        position=d[C.GL_POSITION],
-        spot_direction=d[C.GL_SPOT_DIRECTION],
-        spot_exponent=d[C.GL_SPOT_EXPONENT][0],
-        spot_cutoff=d[C.GL_SPOT_CUTOFF][0],
-        constant_attenuation=d[C.GL_CONSTANT_ATTENUATION][0],
-        linear_attenuation=d[C.GL_LINEAR_ATTENUATION][0],
-        quadratic_attenuation=d[C.GL_QUADRATIC_ATTENUATION][0],
-    )
-    base.update(kw)
-    return LightState(**base)
-
-
-def make_material(**kw) -> MaterialState:
-    m = D.MATERIAL_DEFAULTS
-    base = dict(
-        ambient=m[C.GL_AMBIENT],
-        diffuse=m[C.GL_DIFFUSE],
-        specular=m[C.GL_SPECULAR],
-        emission=m[C.GL_EMISSION],
-        shininess=m[C.GL_SHININESS][0],
-    )
-    base.update(kw)
-    return MaterialState(**base)
-
-
-def make_state(lights: tuple[LightState, ...] = (), w: int = W, h: int = H, **kw) -> RenderState:
-    r, lm = D.RASTER_DEFAULTS, D.LIGHT_MODEL_DEFAULTS
-    all_lights = tuple(lights) + tuple(
-        dataclasses.replace(make_light(i), enabled=False) for i in range(len(lights), D.MAX_LIGHTS)
-    )
-    base = dict(
-        lighting=bool(lights),
-        lights=all_lights,
-        light_model_ambient=lm[C.GL_LIGHT_MODEL_AMBIENT],
-        local_viewer=bool(lm[C.GL_LIGHT_MODEL_LOCAL_VIEWER][0]),
-        two_side=bool(lm[C.GL_LIGHT_MODEL_TWO_SIDE][0]),
-        separate_specular=lm[C.GL_LIGHT_MODEL_COLOR_CONTROL][0] == C.GL_SEPARATE_SPECULAR_COLOR,
-        specular_model=int(lm[C.GL_LIGHT_MODEL_SPECULAR_GLFIXED][0]),
-        front_material=make_material(),
-        back_material=make_material(),
-        color_material=D.CAPABILITIES[C.GL_COLOR_MATERIAL],
-        color_material_face=r[C.GL_COLOR_MATERIAL_FACE],
-        color_material_mode=r[C.GL_COLOR_MATERIAL_PARAMETER],
-        normalize=D.CAPABILITIES[C.GL_NORMALIZE],
-        rescale_normal=D.CAPABILITIES[C.GL_RESCALE_NORMAL],
-        shade_model=r[C.GL_SHADE_MODEL],
-        viewport=(0, 0, w, h),
-        cull_face=D.CAPABILITIES[C.GL_CULL_FACE],
-        cull_face_mode=r[C.GL_CULL_FACE_MODE],
-        front_face=r[C.GL_FRONT_FACE],
-        depth_test=D.CAPABILITIES[C.GL_DEPTH_TEST],
-        depth_func=r[C.GL_DEPTH_FUNC],
-        depth_mask=r[C.GL_DEPTH_WRITEMASK],
-        blend=D.CAPABILITIES[C.GL_BLEND],
-        blend_src=r[C.GL_BLEND_SRC],
-        blend_dst=r[C.GL_BLEND_DST],
-        point_size=r[C.GL_POINT_SIZE],
-        line_width=r[C.GL_LINE_WIDTH],
-    )
-    base.update(kw)
-    return RenderState(**base)
+# -- frame building (states come from frames.py) --------------------------------
 
 
 #: orthographic-like projection: x, y pass through, z_ndc = 0.1 z_eye (eye z = -2 is inside)
@@ -170,9 +99,9 @@ NO_AMBIENT = dict(light_model_ambient=(0.0, 0.0, 0.0, 1.0))
 
 
 def test_directional_light_diffuse_and_ambient():
-    mat = make_material(ambient=(0.4, 0.2, 0.1, 1), diffuse=(0.5, 0.25, 1.0, 1))
-    light = make_light(ambient=(0.5, 0.5, 0.5, 1), position=(0, 0, 1, 0))
-    state = make_state((light,), front_material=mat)
+    mat = frames.material(ambient=(0.4, 0.2, 0.1, 1), diffuse=(0.5, 0.25, 1.0, 1))
+    light = frames.light(0, ambient=(0.5, 0.5, 0.5, 1), position=(0, 0, 1, 0))
+    state = frames.state((light,), lighting=True, front_material=mat)
     # n.VP = 0.8 for n = (0.6, 0, 0.8); a_cs = 0.2
     got = lit_point(state, normal=(0.6, 0, 0.8))
     rgb = [0.4 * 0.2 + 0.4 * 0.5 + 0.8 * 0.5, 0.2 * 0.2 + 0.2 * 0.5 + 0.8 * 0.25, 0.1 * 0.2 + 0.1 * 0.5 + 0.8 * 1.0]
@@ -181,24 +110,24 @@ def test_directional_light_diffuse_and_ambient():
 
 def test_positional_light_direction_from_vertex():
     # light at the eye origin, vertex at (0, 0, -2): VP = (0, 0, 1)
-    light = make_light(position=(0, 0, 0, 1))
-    state = make_state((light,), front_material=make_material(diffuse=(1, 1, 1, 1)), **NO_AMBIENT)
+    light = frames.light(0, position=(0, 0, 0, 1))
+    state = frames.state((light,), lighting=True, front_material=frames.material(diffuse=(1, 1, 1, 1)), **NO_AMBIENT)
     got = lit_point(state, normal=(0.6, 0, 0.8))
     np.testing.assert_array_equal(got, u8([0.8, 0.8, 0.8, 1]))
     # positional light with w = 2: at (0, 0, 1) after the divide: still VP = (0, 0, 1)
-    light = make_light(position=(0, 0, 2, 2))
-    state = make_state((light,), front_material=make_material(diffuse=(1, 1, 1, 1)), **NO_AMBIENT)
+    light = frames.light(0, position=(0, 0, 2, 2))
+    state = frames.state((light,), lighting=True, front_material=frames.material(diffuse=(1, 1, 1, 1)), **NO_AMBIENT)
     np.testing.assert_array_equal(lit_point(state, normal=(0, 0.6, 0.8)), u8([0.8, 0.8, 0.8, 1]))
 
 
 def test_attenuation_scales_all_three_terms():
     # light at distance d = 2: 1 / (2 + 1*2 + 0.5*4) = 1/6
-    light = make_light(
-        ambient=(0.6, 0.6, 0.6, 1), diffuse=(1, 1, 1, 1), specular=(1, 1, 1, 1), position=(0, 0, 0, 1),
+    light = frames.light(
+        0, ambient=(0.6, 0.6, 0.6, 1), diffuse=(1, 1, 1, 1), specular=(1, 1, 1, 1), position=(0, 0, 0, 1),
         constant_attenuation=2.0, linear_attenuation=1.0, quadratic_attenuation=0.5,
     )
-    mat = make_material(ambient=(1, 1, 1, 1), diffuse=(0.9, 0.6, 0.3, 1), specular=(0.6, 0.6, 0.6, 1), shininess=0.0)
-    state = make_state((light,), front_material=mat, **NO_AMBIENT)
+    mat = frames.material(ambient=(1, 1, 1, 1), diffuse=(0.9, 0.6, 0.3, 1), specular=(0.6, 0.6, 0.6, 1), shininess=0.0)
+    state = frames.state((light,), lighting=True, front_material=mat, **NO_AMBIENT)
     got = lit_point(state)
     # ambient 0.6, diffuse 1 * d_cm, specular (n.h)^0 = 1 -> 0.6, all / 6
     rgb = [(0.6 + 0.9 + 0.6) / 6, (0.6 + 0.6 + 0.6) / 6, (0.6 + 0.3 + 0.6) / 6]
@@ -206,12 +135,12 @@ def test_attenuation_scales_all_three_terms():
 
 
 def _spot_state(direction, cutoff, exponent, position=(0, 0, 0, 1)):
-    light = make_light(
-        ambient=(0.5, 0.5, 0.5, 1), position=position, spot_direction=direction,
+    light = frames.light(
+        0, ambient=(0.5, 0.5, 0.5, 1), position=position, spot_direction=direction,
         spot_cutoff=cutoff, spot_exponent=exponent,
     )
-    mat = make_material(ambient=(1, 1, 1, 1), diffuse=(0, 0, 0, 1))
-    return make_state((light,), front_material=mat, light_model_ambient=(0.1, 0.1, 0.1, 1))
+    mat = frames.material(ambient=(1, 1, 1, 1), diffuse=(0, 0, 0, 1))
+    return frames.state((light,), lighting=True, front_material=mat, light_model_ambient=(0.1, 0.1, 0.1, 1))
 
 
 def test_spot_inside_and_outside_cone():
@@ -240,68 +169,68 @@ def test_spot_applies_to_directional_light():
 
 
 def test_two_sided_lighting_uses_back_material_and_negated_normal():
-    light = make_light(position=(0, 0, 1, 0))
-    front = make_material(ambient=(0, 0, 0, 1), diffuse=(1, 0, 0, 1))
-    back = make_material(ambient=(0, 0, 0, 1), diffuse=(0, 0.5, 0, 0.5))
+    light = frames.light(0, position=(0, 0, 1, 0))
+    front = frames.material(ambient=(0, 0, 0, 1), diffuse=(1, 0, 0, 1))
+    back = frames.material(ambient=(0, 0, 0, 1), diffuse=(0, 0.5, 0, 0.5))
     # a clockwise (back-facing) quad whose normal points away from the light
-    two = make_state((light,), two_side=True, front_material=front, back_material=back)
+    two = frames.state((light,), lighting=True, two_side=True, front_material=front, back_material=back)
     img = render(make_draw(two, QUAD_CW, normal=(0, 0, -1)))
     assert (img.reshape(-1, 4) == u8([0, 0.5, 0, 0.5])).all()
     # the front-facing quad keeps the front material
     img = render(make_draw(two, QUAD, normal=(0, 0, 1)))
     assert (img.reshape(-1, 4) == u8([1, 0, 0, 1])).all()
     # one-sided: the back face is lit with the front material and its own normal (n.L = -1)
-    one = make_state((light,), front_material=front, back_material=back)
+    one = frames.state((light,), lighting=True, front_material=front, back_material=back)
     img = render(make_draw(one, QUAD_CW, normal=(0, 0, -1)))
     assert (img.reshape(-1, 4) == u8([0, 0, 0, 1])).all()
 
 
 def test_two_sided_points_use_front_material():
-    light = make_light(position=(0, 0, 1, 0))
-    front = make_material(ambient=(0, 0, 0, 1), diffuse=(1, 0, 0, 1))
-    back = make_material(ambient=(0, 0, 0, 1), diffuse=(0, 1, 0, 1))
-    state = make_state((light,), two_side=True, front_material=front, back_material=back)
+    light = frames.light(0, position=(0, 0, 1, 0))
+    front = frames.material(ambient=(0, 0, 0, 1), diffuse=(1, 0, 0, 1))
+    back = frames.material(ambient=(0, 0, 0, 1), diffuse=(0, 1, 0, 1))
+    state = frames.state((light,), lighting=True, two_side=True, front_material=front, back_material=back)
     np.testing.assert_array_equal(lit_point(state), u8([1, 0, 0, 1]))
 
 
 def test_shininess_zero_gives_full_specular_only_when_lit():
-    light = make_light(diffuse=(0, 0, 0, 1), specular=(1, 1, 1, 1), position=(0.6, 0, 0.8, 0))
-    mat = make_material(ambient=(0, 0, 0, 1), specular=(0.5, 0.25, 0.75, 1), shininess=0.0)
-    state = make_state((light,), front_material=mat)
+    light = frames.light(0, diffuse=(0, 0, 0, 1), specular=(1, 1, 1, 1), position=(0.6, 0, 0.8, 0))
+    mat = frames.material(ambient=(0, 0, 0, 1), specular=(0.5, 0.25, 0.75, 1), shininess=0.0)
+    state = frames.state((light,), lighting=True, front_material=mat)
     np.testing.assert_array_equal(lit_point(state), u8([0.5, 0.25, 0.75, 1]))
     # the same light behind the surface: f_i = 0, no specular even though x^0 = 1
     np.testing.assert_array_equal(lit_point(state, normal=(-0.8, 0, -0.6)), u8([0, 0, 0, 1]))
 
 
 def test_emission_only_and_scene_ambient_only():
-    mat = make_material(ambient=(0.5, 0.5, 1.0, 1), diffuse=(0.3, 0.3, 0.3, 0.4), emission=(0.3, 0.5, 0.7, 1))
-    dark = make_light(diffuse=(0, 0, 0, 1), specular=(0, 0, 0, 1))
-    state = make_state((dark,), front_material=mat, **NO_AMBIENT)
+    mat = frames.material(ambient=(0.5, 0.5, 1.0, 1), diffuse=(0.3, 0.3, 0.3, 0.4), emission=(0.3, 0.5, 0.7, 1))
+    dark = frames.light(0, diffuse=(0, 0, 0, 1), specular=(0, 0, 0, 1))
+    state = frames.state((dark,), lighting=True, front_material=mat, **NO_AMBIENT)
     np.testing.assert_array_equal(lit_point(state), u8([0.3, 0.5, 0.7, 0.4]))  # alpha = diffuse alpha
-    mat = make_material(ambient=(0.5, 0.5, 1.0, 1), diffuse=(0.3, 0.3, 0.3, 0.4))
-    state = make_state((dark,), front_material=mat, light_model_ambient=(0.4, 0.2, 0.1, 1))
+    mat = frames.material(ambient=(0.5, 0.5, 1.0, 1), diffuse=(0.3, 0.3, 0.3, 0.4))
+    state = frames.state((dark,), lighting=True, front_material=mat, light_model_ambient=(0.4, 0.2, 0.1, 1))
     np.testing.assert_array_equal(lit_point(state), u8([0.2, 0.1, 0.1, 0.4]))
 
 
 def test_color_material_ambient_and_diffuse():
-    light = make_light(ambient=(0.5, 0.5, 0.5, 1), position=(0, 0, 1, 0))
-    state = make_state((light,), color_material=True, **NO_AMBIENT)
+    light = frames.light(0, ambient=(0.5, 0.5, 0.5, 1), position=(0, 0, 1, 0))
+    state = frames.state((light,), lighting=True, color_material=True, **NO_AMBIENT)
     got = lit_point(state, color=(1.0, 0.5, 0.25, 0.5))
     # ambient 0.5 * c + diffuse 1 * c, alpha from the (tracked) diffuse = vertex alpha
     np.testing.assert_array_equal(got, u8([1.0, 0.75, 0.375, 0.5]))
     # tracking the back face only: the front keeps its material (0.2 * 0.5 + 0.8)
-    state = make_state((light,), color_material=True, color_material_face=C.GL_BACK, **NO_AMBIENT)
+    state = frames.state((light,), lighting=True, color_material=True, color_material_face=C.GL_BACK, **NO_AMBIENT)
     got = lit_point(state, color=(1.0, 0.5, 0.25, 0.5))
     np.testing.assert_array_equal(got, u8([0.9, 0.9, 0.9, 1.0]))
 
 
 def test_local_viewer_changes_the_half_vector():
-    light = make_light(diffuse=(0, 0, 0, 1), position=(0, 0, 1, 0))
-    mat = make_material(ambient=(0, 0, 0, 1), specular=(1, 1, 1, 1), shininess=10.0)
+    light = frames.light(0, diffuse=(0, 0, 0, 1), position=(0, 0, 1, 0))
+    mat = frames.material(ambient=(0, 0, 0, 1), specular=(1, 1, 1, 1), shininess=10.0)
     eye = (0.5, 0.0, -2.0)
-    far = make_state((light,), front_material=mat)
+    far = frames.state((light,), lighting=True, front_material=mat)
     np.testing.assert_array_equal(lit_point(far, eye=eye), u8([1, 1, 1, 1]))  # h = (0, 0, 1)
-    near = make_state((light,), front_material=mat, local_viewer=True)
+    near = frames.state((light,), lighting=True, front_material=mat, local_viewer=True)
     v = np.array([-0.5, 0, 2]) / math.sqrt(4.25)
     h = np.array([0, 0, 1]) + v
     n_dot_h = h[2] / np.linalg.norm(h)
@@ -309,31 +238,31 @@ def test_local_viewer_changes_the_half_vector():
 
 
 def test_phong_reflection_model():
-    light = make_light(diffuse=(0, 0, 0, 1), position=(0.6, 0, 0.8, 0))
-    mat = make_material(ambient=(0, 0, 0, 1), specular=(1, 1, 1, 1), shininess=8.0)
-    phong = make_state((light,), front_material=mat, specular_model=C.GL_PHONG_REFLECTION_GLFIXED)
+    light = frames.light(0, diffuse=(0, 0, 0, 1), position=(0.6, 0, 0.8, 0))
+    mat = frames.material(ambient=(0, 0, 0, 1), specular=(1, 1, 1, 1), shininess=8.0)
+    phong = frames.state((light,), lighting=True, front_material=mat, specular_model=C.GL_PHONG_REFLECTION_GLFIXED)
     # r = 2 (l.n) n - l = (-0.6, 0, 0.8), v = (0, 0, 1): r.v = 0.8
     np.testing.assert_array_equal(lit_point(phong), u8([0.8**8] * 3 + [1]))
-    blinn = make_state((light,), front_material=mat)
+    blinn = frames.state((light,), lighting=True, front_material=mat)
     n_dot_h = 1.8 / math.sqrt(0.36 + 3.24)
     np.testing.assert_array_equal(lit_point(blinn), u8([n_dot_h**8] * 3 + [1]))
 
 
 def test_separate_specular_is_added_after_texturing():
-    light = make_light(position=(0, 0, 1, 0))
-    mat = make_material(ambient=(0, 0, 0, 1), diffuse=(0.6, 0.6, 0.6, 1), specular=(0.3, 0.2, 0.1, 1))
+    light = frames.light(0, position=(0, 0, 1, 0))
+    mat = frames.material(ambient=(0, 0, 0, 1), diffuse=(0.6, 0.6, 0.6, 1), specular=(0.3, 0.2, 0.1, 1))
     grey = _texture(np.full((1, 1, 3), 0.5, np.float32), C.GL_RGB, C.GL_MODULATE)
-    sep = make_state((light,), front_material=mat, separate_specular=True, texture=grey, **NO_AMBIENT)
+    sep = frames.state((light,), lighting=True, front_material=mat, separate_specular=True, texture=grey, **NO_AMBIENT)
     got = lit_point(sep)
     np.testing.assert_array_equal(got, u8([0.6 * 0.5 + 0.3, 0.6 * 0.5 + 0.2, 0.6 * 0.5 + 0.1, 1]))
-    single = make_state((light,), front_material=mat, texture=grey, **NO_AMBIENT)
+    single = frames.state((light,), lighting=True, front_material=mat, texture=grey, **NO_AMBIENT)
     np.testing.assert_array_equal(lit_point(single), u8([0.9 * 0.5, 0.8 * 0.5, 0.7 * 0.5, 1]))
 
 
 def test_lit_colour_is_clamped_per_vertex():
-    light = make_light(ambient=(1, 1, 1, 1), diffuse=(1, 1, 1, 1), position=(0, 0, 1, 0))
-    mat = make_material(ambient=(1, 0.5, 0, 1), diffuse=(1, 0.7, 0, 1), emission=(0.5, 0, 0, 1))
-    state = make_state((light,), front_material=mat, **NO_AMBIENT)
+    light = frames.light(0, ambient=(1, 1, 1, 1), diffuse=(1, 1, 1, 1), position=(0, 0, 1, 0))
+    mat = frames.material(ambient=(1, 0.5, 0, 1), diffuse=(1, 0.7, 0, 1), emission=(0.5, 0, 0, 1))
+    state = frames.state((light,), lighting=True, front_material=mat, **NO_AMBIENT)
     np.testing.assert_array_equal(lit_point(state), u8([1, 1, 0, 1]))
 
 
@@ -341,29 +270,29 @@ def test_normal_transform_and_normalize():
     # modelview scales x by 2: the normal (1, 0, 1)/sqrt2 transforms by the inverse
     # transpose to (0.5, 0, 1)/sqrt2 (not unit: GL uses it as is without GL_NORMALIZE)
     mv = np.diag([2.0, 1.0, 1.0, 1.0])
-    light = make_light(position=(0, 0, 1, 0))
-    mat = make_material(ambient=(0, 0, 0, 1), diffuse=(1, 1, 1, 1))
+    light = frames.light(0, position=(0, 0, 1, 0))
+    mat = frames.material(ambient=(0, 0, 0, 1), diffuse=(1, 1, 1, 1))
     s = 1 / math.sqrt(2)
-    img = render(make_draw(make_state((light,), front_material=mat), [(0, 0, -2)], POINTS,
+    img = render(make_draw(frames.state((light,), lighting=True, front_material=mat), [(0, 0, -2)], POINTS,
                            normal=(s, 0, s), modelview=mv))
     np.testing.assert_array_equal(img[4, 4], u8([s] * 3 + [1]))
-    img = render(make_draw(make_state((light,), front_material=mat, normalize=True), [(0, 0, -2)], POINTS,
-                           normal=(s, 0, s), modelview=mv))
+    st = frames.state((light,), lighting=True, front_material=mat, normalize=True)
+    img = render(make_draw(st, [(0, 0, -2)], POINTS, normal=(s, 0, s), modelview=mv))
     np.testing.assert_array_equal(img[4, 4], u8([1 / math.sqrt(1.25)] * 3 + [1]))
     # uniform scale 0.5 with GL_RESCALE_NORMAL restores the unit normal (0, 0, 1)
-    img = render(make_draw(make_state((light,), front_material=mat, rescale_normal=True), [(0, 0, -2)], POINTS,
-                           normal=(0, 0, 1), modelview=np.diag([0.5, 0.5, 0.5, 1.0])))
+    st = frames.state((light,), lighting=True, front_material=mat, rescale_normal=True)
+    img = render(make_draw(st, [(0, 0, -2)], POINTS, normal=(0, 0, 1), modelview=np.diag([0.5, 0.5, 0.5, 1.0])))
     np.testing.assert_array_equal(img[4, 4], u8([1, 1, 1, 1]))
 
 
 def test_per_fragment_lighting_on_a_quad():
     # spot light on the axis: per vertex the four corners are outside the cone (all dark);
     # per fragment the pixels near the centre are lit
-    light = make_light(position=(0, 0, 0, 1), spot_direction=(0, 0, -1), spot_cutoff=10.0)
-    mat = make_material(ambient=(0, 0, 0, 1), diffuse=(1, 1, 1, 1))
-    smooth = make_state((light,), front_material=mat, **NO_AMBIENT)
+    light = frames.light(0, position=(0, 0, 0, 1), spot_direction=(0, 0, -1), spot_cutoff=10.0)
+    mat = frames.material(ambient=(0, 0, 0, 1), diffuse=(1, 1, 1, 1))
+    smooth = frames.state((light,), lighting=True, front_material=mat, **NO_AMBIENT)
     assert render(make_draw(smooth, QUAD))[..., :3].max() == 0
-    pf = make_state((light,), front_material=mat, shade_model=C.GL_PER_FRAGMENT_GLFIXED, **NO_AMBIENT)
+    pf = frames.state((light,), lighting=True, front_material=mat, shade_model=C.GL_PER_FRAGMENT_GLFIXED, **NO_AMBIENT)
     img = render(make_draw(pf, QUAD))
     # pixel (3, 3) centre: eye (-0.125, -0.125, -2); n.VP = 2 / |(0.125, 0.125, 2)|
     # and it lies inside the 10 degree cone (angle 5.05 degrees)
@@ -376,7 +305,7 @@ def test_per_fragment_lighting_on_a_quad():
 
 
 def test_flat_shading_uses_the_last_vertex():
-    state = make_state(shade_model=C.GL_FLAT)
+    state = frames.state(shade_model=C.GL_FLAT)
     tri = [(-1, -1, -2), (1, -1, -2), (-1, 1, -2)]
     img = render(make_draw(state, tri, color=[(1, 0, 0, 1), (0, 1, 0, 1), (0, 0, 1, 1)]))
     covered = img[..., 3] > 0
@@ -385,7 +314,7 @@ def test_flat_shading_uses_the_last_vertex():
 
 
 def test_smooth_shading_interpolates():
-    state = make_state()
+    state = frames.state()
     # left edge colour 0, right edge colour 1 along x; pixel centre x = (i + 0.5) / 8
     img = render(make_draw(state, QUAD, color=[(0, 0, 0, 1), (1, 0, 0, 1), (1, 0, 0, 1),
                                                (0, 0, 0, 1), (1, 0, 0, 1), (0, 0, 0, 1)]))
@@ -395,7 +324,7 @@ def test_smooth_shading_interpolates():
 def test_fill_rule_shared_edges_cover_each_pixel_once():
     # 16x16, vertices on pixel centres: every edge runs through pixel centres
     w = h = 16
-    state = make_state(w=w, h=h, blend=True, blend_src=C.GL_ONE, blend_dst=C.GL_ONE)
+    state = frames.state(width=w, height=h, blend=True, blend_src=C.GL_ONE, blend_dst=C.GL_ONE)
 
     def win(x, y):
         return (x / 8 - 1, y / 8 - 1, -2)
@@ -410,7 +339,7 @@ def test_fill_rule_shared_edges_cover_each_pixel_once():
     expected[2:10, 2:10] = 1
     np.testing.assert_array_equal(counts, expected)
     # ownership of the diagonal, as measured on Mesa llvmpipe: centres on it go to b
-    img_a = render(make_draw(make_state(w=w, h=h), a), w=w, h=h)[..., 3] > 0
+    img_a = render(make_draw(frames.state(width=w, height=h), a), w=w, h=h)[..., 3] > 0
     assert not img_a[9, 3] and img_a[8, 3] and img_a[2, 2] and not img_a[2, 10]
 
 
@@ -422,7 +351,7 @@ def test_triangle_crossing_the_near_plane_is_clipped():
     # a floor triangle reaching behind the eye (z = +1); colour varies along z
     tri = np.array([(-2.0, -0.5, 1.0), (2.0, -0.5, 1.0), (0.0, -0.5, -6.0)])
     cols = [(1, 0, 0, 1), (1, 0, 0, 1), (0, 0, 1, 1)]
-    img = render(make_draw(make_state(w=w, h=h), tri, color=cols, projection=proj), w=w, h=h)
+    img = render(make_draw(frames.state(width=w, height=h), tri, color=cols, projection=proj), w=w, h=h)
     # independent expectation by ray casting each pixel centre against the triangle
     # (in the plane y = -0.5), keeping hits in front of the near plane
     margin = np.full((h, w), -np.inf)  # smallest barycentric of the hit (> 0: inside)
@@ -452,30 +381,30 @@ def test_depth_test_and_depth_mask():
     # P_FLAT: z_ndc = 0.1 z_eye, so eye z = -2 has window depth 0.4 and eye z = -1 has 0.45
     near = QUAD
     far = [(x, y, -1) for x, y, _ in QUAD]
-    st = make_state(depth_test=True)
+    st = frames.state(depth_test=True)
     red, green = (1, 0, 0, 1), (0, 1, 0, 1)
     img = render(make_draw(st, near, color=red), make_draw(st, far, color=green))
     assert (img.reshape(-1, 4) == [255, 0, 0, 255]).all()
     img = render(make_draw(st, far, color=green), make_draw(st, near, color=red))
     assert (img.reshape(-1, 4) == [255, 0, 0, 255]).all()
-    greater = make_state(depth_test=True, depth_func=C.GL_GREATER)
+    greater = frames.state(depth_test=True, depth_func=C.GL_GREATER)
     be = CpuBackend(W, H)
     be.execute(Frame(W, H, [Clear(BLACK, 0.0), make_draw(greater, near, color=red),
                             make_draw(greater, far, color=green)]))
     assert (be.read_color().reshape(-1, 4) == [0, 255, 0, 255]).all()
     np.testing.assert_allclose(be.read_depth(), 0.45, atol=1e-6)
     # depth mask off: the near draw leaves depth at 1, so the far one passes
-    nomask = make_state(depth_test=True, depth_mask=False)
+    nomask = frames.state(depth_test=True, depth_mask=False)
     img = render(make_draw(nomask, near, color=red), make_draw(st, far, color=green))
     assert (img.reshape(-1, 4) == [0, 255, 0, 255]).all()
     # depth test off: the last draw wins
-    img = render(make_draw(make_state(), near, color=red), make_draw(make_state(), far, color=green))
+    img = render(make_draw(frames.state(), near, color=red), make_draw(frames.state(), far, color=green))
     assert (img.reshape(-1, 4) == [0, 255, 0, 255]).all()
 
 
 def test_face_culling_and_front_face():
     def covered(**kw):
-        st = make_state(cull_face=True, **kw)
+        st = frames.state(cull_face=True, **kw)
         return (render(make_draw(st, QUAD))[..., 3] > 0).sum(), (render(make_draw(st, QUAD_CW))[..., 3] > 0).sum()
 
     assert covered() == (64, 0)  # cull back, CCW front
@@ -486,12 +415,12 @@ def test_face_culling_and_front_face():
 
 def test_points_follow_gl_point_rules():
     # size 3 at window (4.3, 4.3): odd, centred on pixel (4, 4): pixels 3..5
-    st = make_state(point_size=3.0)
+    st = frames.state(point_size=3.0)
     img = render(make_draw(st, [(4.3 / 4 - 1, 4.3 / 4 - 1, -2)], POINTS))
     ys, xs = np.nonzero(img[..., 3])
     assert (xs.min(), xs.max(), ys.min(), ys.max()) == (3, 5, 3, 5)
     # size 2 at (4.3, 4.3): even, centred on the corner (4, 4): pixels 3..4
-    st = make_state(point_size=2.0)
+    st = frames.state(point_size=2.0)
     img = render(make_draw(st, [(4.3 / 4 - 1, 4.3 / 4 - 1, -2)], POINTS))
     ys, xs = np.nonzero(img[..., 3])
     assert (xs.min(), xs.max(), ys.min(), ys.max()) == (3, 4, 3, 4)
@@ -500,7 +429,7 @@ def test_points_follow_gl_point_rules():
 def _line_pixels(a, b, w=32, h=32):
     """Pixels of one line given in window coordinates on a w x h framebuffer."""
     pos = [(a[0] / (w / 2) - 1, a[1] / (h / 2) - 1, -2), (b[0] / (w / 2) - 1, b[1] / (h / 2) - 1, -2)]
-    img = render(make_draw(make_state(w=w, h=h), pos, LINES), w=w, h=h)
+    img = render(make_draw(frames.state(width=w, height=h), pos, LINES), w=w, h=h)
     ys, xs = np.nonzero(img[..., 3])
     return sorted(zip(xs.tolist(), ys.tolist()))
 
@@ -520,12 +449,12 @@ def test_lines_diamond_exit():
 
 def test_line_colour_interpolates():
     pos = [(-1, 0.125, -2), (1, 0.125, -2)]  # window y = 4.5, x from 0 to 8
-    img = render(make_draw(make_state(), pos, LINES, color=[(0, 0, 0, 1), (1, 0, 0, 1)]))
+    img = render(make_draw(frames.state(), pos, LINES, color=[(0, 0, 0, 1), (1, 0, 0, 1)]))
     np.testing.assert_array_equal(img[4, :, 0], u8([(i + 0.5) / 8 for i in range(8)]))
 
 
 def test_blending_src_alpha():
-    st = make_state(blend=True, blend_src=C.GL_SRC_ALPHA, blend_dst=C.GL_ONE_MINUS_SRC_ALPHA)
+    st = frames.state(blend=True, blend_src=C.GL_SRC_ALPHA, blend_dst=C.GL_ONE_MINUS_SRC_ALPHA)
     img = render(make_draw(st, QUAD, color=(1, 0, 0, 0.25)), clear=(0, 0, 1, 1))
     np.testing.assert_array_equal(img[0, 0], u8([0.25, 0, 0.75, 0.25 * 0.25 + 0.75]))
 
@@ -574,7 +503,7 @@ def test_texture_environment_nearest(mode, fmt):
            "blend": C.GL_BLEND, "add": C.GL_ADD}[mode]
     data = TEX_RGBA if fmt == "rgba" else TEX_RGBA[..., :3]
     tex = _texture(data, C.GL_RGBA if fmt == "rgba" else C.GL_RGB, env, env_color=tuple(CC))
-    st = make_state(texture=tex)
+    st = frames.state(texture=tex)
     img = render(make_draw(st, QUAD, color=tuple(CF), texcoord=QUAD_TC))
     for (j, i), (py, px) in {(0, 0): (1, 1), (0, 1): (2, 6), (1, 0): (6, 2), (1, 1): (7, 7)}.items():
         at = None if fmt == "rgb" else float(TEX_RGBA[j, i, 3])
@@ -585,10 +514,10 @@ def test_texture_environment_nearest(mode, fmt):
 def test_texture_wrap_repeat_and_clamp_to_edge():
     tex = np.array([[[0.0, 0, 0], [1.0, 1, 1]]], np.float32)  # 2x1: black, white
     tc = [(0, 0), (2, 0), (2, 1), (0, 0), (2, 1), (0, 1)]  # s from 0 to 2 across the screen
-    rep = render(make_draw(make_state(texture=_texture(tex, C.GL_RGB, C.GL_REPLACE)), QUAD, texcoord=tc))
+    rep = render(make_draw(frames.state(texture=_texture(tex, C.GL_RGB, C.GL_REPLACE)), QUAD, texcoord=tc))
     # pixel i: s = (i + 0.5) / 4, texel floor(2 s) mod 2
     np.testing.assert_array_equal(rep[0, :, 0] // 255, [0, 0, 1, 1, 0, 0, 1, 1])
-    edge = render(make_draw(make_state(texture=_texture(tex, C.GL_RGB, C.GL_REPLACE, wrap=C.GL_CLAMP_TO_EDGE)),
+    edge = render(make_draw(frames.state(texture=_texture(tex, C.GL_RGB, C.GL_REPLACE, wrap=C.GL_CLAMP_TO_EDGE)),
                             QUAD, texcoord=tc))
     np.testing.assert_array_equal(edge[0, :, 0] // 255, [0, 0, 1, 1, 1, 1, 1, 1])
 
@@ -628,7 +557,7 @@ def _levels_texture(min_filter, sizes=(8, 4, 2, 1)) -> TextureState:
     ],
 )
 def test_mipmap_level_selection(min_filter, span, expected):
-    st = make_state(texture=_levels_texture(min_filter))
+    st = frames.state(texture=_levels_texture(min_filter))
     tc = [(0, 0), (span, 0), (span, span), (0, 0), (span, span), (0, span)]
     img = render(make_draw(st, QUAD, texcoord=tc))
     assert (img[..., 0] == u8(expected)).all()
@@ -641,11 +570,11 @@ def test_gl_clamp_blends_the_border_under_linear():
     tex = TextureState(C.GL_TEXTURE_2D, 4, 1, C.GL_RGB, (TextureImage(data),), C.GL_CLAMP, C.GL_CLAMP,
                        C.GL_LINEAR, C.GL_LINEAR, (0, 0, 0, 1), C.GL_REPLACE, (0, 0, 0, 0))
     # a point at s = 1, t = 0.5: u = 2 -> texels 1 and 2 (border) with weight 1/2 each
-    st = make_state(texture=tex)
+    st = frames.state(texture=tex)
     img = render(make_draw(st, [(0, 0, -2)], POINTS, texcoord=[(1.0, 0.5)]))
     np.testing.assert_array_equal(img[4, 4, :3], u8([0.5, 0.5, 0.5]))
     edge = dataclasses.replace(tex, wrap_s=C.GL_CLAMP_TO_EDGE, wrap_t=C.GL_CLAMP_TO_EDGE)
-    img = render(make_draw(make_state(texture=edge), [(0, 0, -2)], POINTS, texcoord=[(1.0, 0.5)]))
+    img = render(make_draw(frames.state(texture=edge), [(0, 0, -2)], POINTS, texcoord=[(1.0, 0.5)]))
     np.testing.assert_array_equal(img[4, 4, :3], [255, 255, 255])
 
 
@@ -654,15 +583,15 @@ def test_texture_1d_ignores_t():
     tex = TextureState(C.GL_TEXTURE_1D, 5, 1, C.GL_RGB, (TextureImage(data),), C.GL_REPEAT, C.GL_CLAMP_TO_BORDER,
                        C.GL_NEAREST, C.GL_NEAREST, (1, 0, 0, 1), C.GL_REPLACE, (0, 0, 0, 0))
     tc = [(0, 5), (1, 5), (1, 9), (0, 5), (1, 9), (0, 9)]  # t far outside: no border for 1D
-    img = render(make_draw(make_state(texture=tex), QUAD, texcoord=tc))
+    img = render(make_draw(frames.state(texture=tex), QUAD, texcoord=tc))
     np.testing.assert_array_equal(img[3, :, 0] // 255, [0, 0, 0, 0, 1, 1, 1, 1])
     assert (img[..., 1] == img[..., 0]).all()
 
 
 def test_per_fragment_two_sided():
-    light = make_light(position=(0, 0, 1, 0))
-    back = make_material(ambient=(0, 0, 0, 1), diffuse=(0, 0.5, 0, 1))
-    st = make_state((light,), two_side=True, back_material=back, shade_model=C.GL_PER_FRAGMENT_GLFIXED)
+    light = frames.light(0, position=(0, 0, 1, 0))
+    back = frames.material(ambient=(0, 0, 0, 1), diffuse=(0, 0.5, 0, 1))
+    st = frames.state((light,), lighting=True, two_side=True, back_material=back, shade_model=C.GL_PER_FRAGMENT_GLFIXED)
     img = render(make_draw(st, QUAD_CW, normal=(0, 0, -1)))
     # back face: negated normal (0, 0, 1), back material; scene ambient 0.2 * 0 = 0
     assert (img.reshape(-1, 4) == u8([0, 0.5, 0, 1])).all()
@@ -679,7 +608,7 @@ def test_texgen_object_linear_and_texture_matrix():
     gen = (TexGenState(True, C.GL_OBJECT_LINEAR, (0.5, 0, 0, 0.5), (0, 0, 0, 0)), off, off, off)
     flip = np.eye(4)
     flip[0, 0], flip[0, 3] = -1.0, 1.0
-    img = render(make_draw(make_state(texture=tex, texgen=gen), QUAD, texture_matrix=flip))
+    img = render(make_draw(frames.state(texture=tex, texgen=gen), QUAD, texture_matrix=flip))
     np.testing.assert_array_equal(img[2, :, 0] // 255, [1, 1, 1, 1, 0, 0, 0, 0])
 
 
@@ -706,35 +635,36 @@ def _mesa_scenes():
     mv = np.eye(4)
     mv[2, 3] = -2.0
     lights = tuple(
-        make_light(i, diffuse=(0.3, 0.2 + 0.05 * i, 0.1, 1), specular=(0.4, 0.3, 0.2, 1), ambient=(0.05, 0.02, 0.03, 1),
-                   position=(math.cos(i), math.sin(i), 1.0 + 0.3 * i, float(i % 2 == 0)),
-                   linear_attenuation=0.1 * (i % 3), quadratic_attenuation=0.05 * (i % 2),
-                   spot_cutoff=180.0 if i % 4 else 25.0, spot_exponent=4.0 * (i % 3),
-                   spot_direction=(-math.cos(i), -math.sin(i), -1.5))
+        frames.light(i, diffuse=(0.3, 0.2 + 0.05 * i, 0.1, 1), specular=(0.4, 0.3, 0.2, 1),
+                     ambient=(0.05, 0.02, 0.03, 1),
+                     position=(math.cos(i), math.sin(i), 1.0 + 0.3 * i, float(i % 2 == 0)),
+                     linear_attenuation=0.1 * (i % 3), quadratic_attenuation=0.05 * (i % 2),
+                     spot_cutoff=180.0 if i % 4 else 25.0, spot_exponent=4.0 * (i % 3),
+                     spot_direction=(-math.cos(i), -math.sin(i), -1.5))
         for i in range(8)
     )
-    mat = make_material(specular=(1, 1, 1, 1), shininess=30.0, emission=(0.05, 0, 0, 1))
+    mat = frames.material(specular=(1, 1, 1, 1), shininess=30.0, emission=(0.05, 0, 0, 1))
     pos, nrm, idx = _sphere(24)
     half = [t for t in np.reshape(idx, (-1, 3)).tolist() if (pos[t][:, 1] > 0).all()]
     rot = np.eye(4)
     rot[1:3, 1:3] = [[math.cos(1.0), -math.sin(1.0)], [math.sin(1.0), math.cos(1.0)]]
     col = (0.9, 0.5, 0.2, 0.7)
-    base = dict(w=w, h=h, depth_test=True, front_material=mat)
+    base = dict(width=w, height=h, lighting=True, depth_test=True, front_material=mat)
 
     def sphere(state, modelview=mv, indices=idx):
         return make_draw(state, pos, normal=nrm, color=col, indices=np.ravel(indices), modelview=modelview,
                          projection=proj)
 
-    back = make_material(diffuse=(0.1, 0.8, 0.2, 1))
+    back = frames.material(diffuse=(0.1, 0.8, 0.2, 1))
     scenes = {
-        "smooth_8_lights": [sphere(make_state(lights, **base))],
-        "flat_local_viewer_separate": [sphere(make_state(lights, shade_model=C.GL_FLAT, local_viewer=True,
-                                                         separate_specular=True, **base))],
-        "two_side_open_hemisphere": [sphere(make_state(lights, two_side=True, back_material=back, **base),
+        "smooth_8_lights": [sphere(frames.state(lights, **base))],
+        "flat_local_viewer_separate": [sphere(frames.state(lights, shade_model=C.GL_FLAT, local_viewer=True,
+                                                           separate_specular=True, **base))],
+        "two_side_open_hemisphere": [sphere(frames.state(lights, two_side=True, back_material=back, **base),
                                             modelview=mv @ rot, indices=half)],
-        "color_material_scaled_normalize": [sphere(make_state(lights, color_material=True, normalize=True, **base),
+        "color_material_scaled_normalize": [sphere(frames.state(lights, color_material=True, normalize=True, **base),
                                                    modelview=mv @ np.diag([1.3, 1.3, 1.3, 1]))],
-        "near_plane_clip": [sphere(make_state(lights, **base), modelview=np.diag([1, 1, 1, 1.0]) + np.array(
+        "near_plane_clip": [sphere(frames.state(lights, **base), modelview=np.diag([1, 1, 1, 1.0]) + np.array(
             [[0, 0, 0, 0], [0, 0, 0, 0], [0, 0, 0, -1.2], [0, 0, 0, 0]]))],
     }
     rng = np.random.default_rng(7)
@@ -753,13 +683,13 @@ def _mesa_scenes():
     for f, name in ((C.GL_LINEAR_MIPMAP_LINEAR, "lml"), (C.GL_NEAREST_MIPMAP_NEAREST, "nmn")):
         tex = TextureState(C.GL_TEXTURE_2D, 9, 1, C.GL_RGB, tuple(levels), C.GL_REPEAT, C.GL_MIRRORED_REPEAT, f,
                            C.GL_LINEAR, (0, 0, 0, 0), C.GL_MODULATE, (0, 0, 0, 0))
-        scenes[f"mipmap_{name}"] = [make_draw(make_state(w=w, h=h, texture=tex), quad, texcoord=tc, color=col,
-                                              modelview=tilt, projection=proj)]
+        scenes[f"mipmap_{name}"] = [make_draw(frames.state(width=w, height=h, texture=tex), quad, texcoord=tc,
+                                              color=col, modelview=tilt, projection=proj)]
     pts = rng.uniform(-1, 1, (40, 3))
     pts[:, 2] = -2
     cols = rng.random((40, 4))
-    scenes["points_size_3_5"] = [make_draw(make_state(w=w, h=h, point_size=3.5), pts, POINTS, color=cols)]
-    scenes["lines"] = [make_draw(make_state(w=w, h=h), pts, LINES, color=cols)]
+    scenes["points_size_3_5"] = [make_draw(frames.state(width=w, height=h, point_size=3.5), pts, POINTS, color=cols)]
+    scenes["lines"] = [make_draw(frames.state(width=w, height=h), pts, LINES, color=cols)]
     return w, h, scenes
 
 
@@ -791,16 +721,17 @@ def test_agrees_with_mesa_fixed_function():
 def test_bump_map_tilts_the_normal():
     # height ramp along s: texel i of 16 holds i / 15, so the bilinear height is
     # (16 s - 0.5) / 15 and dh/ds = 16/15; scale 1/4 gives h_s = 4/15.  The quad spans
-    # x in [-1, 1] for s in [0, 1]: P_s = (2, 0, 0), P_t = (0, 2, 0), and Blinn's
-    # N' = N + h_s (N x P_t) = (-8/15, 0, 1): n.L = 1 / sqrt(1 + 64/225) = 15/17
+    # x in [-1, 1] for s in [0, 1], so the displaced surface is (2s - 1, 2t - 1, h):
+    # its tangents (2, 0, h_s) and (0, 2, 0) give the normal (-2 h_s, 0, 4), i.e. the
+    # direction (-2/15, 0, 1): n.L = 1 / sqrt(1 + 4/225) = 15 / sqrt(229)
     ramp = (np.arange(16, dtype=np.float32) / 15).reshape(1, 16, 1)
     height = TextureState(C.GL_TEXTURE_2D, 8, 1, C.GL_LUMINANCE, (TextureImage(ramp),), C.GL_CLAMP_TO_EDGE,
                           C.GL_CLAMP_TO_EDGE, C.GL_LINEAR, C.GL_LINEAR, (0, 0, 0, 0), C.GL_MODULATE, (0, 0, 0, 0))
-    light = make_light(position=(0, 0, 1, 0))
-    mat = make_material(ambient=(0, 0, 0, 1), diffuse=(1, 1, 1, 1))
-    st = make_state((light,), front_material=mat, shade_model=C.GL_PER_FRAGMENT_GLFIXED, bump_map=height,
-                    bump_scale=0.25, **NO_AMBIENT)
+    light = frames.light(0, position=(0, 0, 1, 0))
+    mat = frames.material(ambient=(0, 0, 0, 1), diffuse=(1, 1, 1, 1))
+    st = frames.state((light,), lighting=True, front_material=mat, shade_model=C.GL_PER_FRAGMENT_GLFIXED,
+                      bump_map=height, bump_scale=0.25, **NO_AMBIENT)
     img = render(make_draw(st, QUAD, texcoord=QUAD_TC))
-    np.testing.assert_array_equal(img[2:6, 2:6, 0], np.full((4, 4), u8(15 / 17)))
+    np.testing.assert_array_equal(img[2:6, 2:6, 0], np.full((4, 4), u8(15 / np.sqrt(229))))
     flat = render(make_draw(dataclasses.replace(st, bump_map=None), QUAD, texcoord=QUAD_TC))
     assert (flat[..., 0] == 255).all()

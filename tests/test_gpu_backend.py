@@ -15,13 +15,14 @@ moderngl = pytest.importorskip("moderngl")
 from glfixed.backends.gpu import BLOCK_SIZE, GpuBackend, normal_matrix, program_key  # noqa: E402
 from glfixed.constants import *  # noqa: E402,F403
 from glfixed.frame import (  # noqa: E402
-    POINTS, TRIANGLES, Clear, Draw, Frame, LightState, MaterialState, RenderState,
-    TexGenState, TextureImage, TextureState,
+    POINTS, TRIANGLES, Clear, Draw, Frame, RenderState, TexGenState, TextureImage, TextureState,
 )
 from glfixed.tracker.defaults import (  # noqa: E402
-    LIGHT_MODEL_DEFAULTS, MATERIAL_DEFAULTS, MAX_LIGHTS, RASTER_DEFAULTS,
-    TEXTURE_ENV_DEFAULTS, TEXTURE_PARAMETER_DEFAULTS, light_defaults, texgen_defaults,
+    MAX_LIGHTS, TEXTURE_ENV_DEFAULTS, TEXTURE_PARAMETER_DEFAULTS, texgen_defaults,
 )
+
+import frames  # noqa: E402
+from frames import light, material  # noqa: E402
 
 W = H = 16
 I4 = np.eye(4)
@@ -36,71 +37,13 @@ def shade_id(value) -> str:
 
 
 # ---------------------------------------------------------------------------
-# helpers: states from the defaults table
+# helpers: states (from frames.py, on GL's defaults), textures, draws
 
 
-def light(index: int, enabled: bool = True, **kw) -> LightState:
-    d = light_defaults(index)
-    args = dict(
-        enabled=enabled, ambient=d[GL_AMBIENT], diffuse=d[GL_DIFFUSE], specular=d[GL_SPECULAR],
-        position=d[GL_POSITION], spot_direction=d[GL_SPOT_DIRECTION],
-        spot_exponent=d[GL_SPOT_EXPONENT][0], spot_cutoff=d[GL_SPOT_CUTOFF][0],
-        constant_attenuation=d[GL_CONSTANT_ATTENUATION][0],
-        linear_attenuation=d[GL_LINEAR_ATTENUATION][0],
-        quadratic_attenuation=d[GL_QUADRATIC_ATTENUATION][0],
-    )
-    args.update(kw)
-    return LightState(**args)
-
-
-def material(**kw) -> MaterialState:
-    args = dict(
-        ambient=MATERIAL_DEFAULTS[GL_AMBIENT], diffuse=MATERIAL_DEFAULTS[GL_DIFFUSE],
-        specular=MATERIAL_DEFAULTS[GL_SPECULAR], emission=MATERIAL_DEFAULTS[GL_EMISSION],
-        shininess=MATERIAL_DEFAULTS[GL_SHININESS][0],
-    )
-    args.update(kw)
-    return MaterialState(**args)
-
-
-def lights(*given: LightState) -> tuple[LightState, ...]:
-    """Eight lights: the given ones first (their index is their position), the rest off."""
-    return tuple(given) + tuple(light(i, enabled=False) for i in range(len(given), MAX_LIGHTS))
-
-
-def state(**kw) -> RenderState:
-    lm = LIGHT_MODEL_DEFAULTS
-    args = dict(
-        lighting=True,
-        lights=lights(),
-        light_model_ambient=lm[GL_LIGHT_MODEL_AMBIENT],
-        local_viewer=bool(lm[GL_LIGHT_MODEL_LOCAL_VIEWER][0]),
-        two_side=bool(lm[GL_LIGHT_MODEL_TWO_SIDE][0]),
-        separate_specular=lm[GL_LIGHT_MODEL_COLOR_CONTROL][0] == GL_SEPARATE_SPECULAR_COLOR,
-        specular_model=int(lm[GL_LIGHT_MODEL_SPECULAR_GLFIXED][0]),
-        front_material=material(),
-        back_material=material(),
-        color_material=False,
-        color_material_face=RASTER_DEFAULTS[GL_COLOR_MATERIAL_FACE],
-        color_material_mode=RASTER_DEFAULTS[GL_COLOR_MATERIAL_PARAMETER],
-        normalize=False,
-        rescale_normal=False,
-        shade_model=RASTER_DEFAULTS[GL_SHADE_MODEL],
-        viewport=(0, 0, W, H),
-        cull_face=False,
-        cull_face_mode=RASTER_DEFAULTS[GL_CULL_FACE_MODE],
-        front_face=RASTER_DEFAULTS[GL_FRONT_FACE],
-        depth_test=False,
-        depth_func=RASTER_DEFAULTS[GL_DEPTH_FUNC],
-        depth_mask=RASTER_DEFAULTS[GL_DEPTH_WRITEMASK],
-        blend=False,
-        blend_src=RASTER_DEFAULTS[GL_BLEND_SRC],
-        blend_dst=RASTER_DEFAULTS[GL_BLEND_DST],
-        point_size=4.0,
-        line_width=RASTER_DEFAULTS[GL_LINE_WIDTH],
-    )
-    args.update(kw)
-    return RenderState(**args)
+def state(**changes) -> RenderState:
+    """This file's base state: frames.state() lit, W x H, with 4-pixel points (a
+    point at the window centre then covers the centre pixel), with ``changes``."""
+    return frames.state(**{"lighting": True, "point_size": 4.0, "width": W, "height": H, **changes})
 
 
 def texture(data, base_format: int, target: int = GL_TEXTURE_2D, name: int = 1, version: int = 1,
@@ -229,8 +172,8 @@ def test_directional_light(backend, shade):
     vp = unit((0, 1, 1))
     st = state(
         shade_model=shade,
-        lights=lights(light(0, position=(0, 2, 2, 0), ambient=(0.1, 0.2, 0.3, 1),
-                            diffuse=(1.0, 0.5, 0.25, 1), specular=(0.6, 0.6, 0.6, 1))),
+        lights=(light(0, position=(0, 2, 2, 0), ambient=(0.1, 0.2, 0.3, 1),
+                      diffuse=(1.0, 0.5, 0.25, 1), specular=(0.6, 0.6, 0.6, 1)),),
         front_material=material(ambient=(0.2, 0.2, 0.2, 1), diffuse=(0.8, 0.6, 0.4, 1),
                                 specular=(0.5, 0.5, 0.5, 1), shininess=10.0),
     )
@@ -247,7 +190,7 @@ def test_positional_light(backend, shade):
     P = np.array([0.3, -0.2, -1.0])
     L = np.array([1.0, 2.0, 1.0])
     st = state(shade_model=shade,
-               lights=lights(light(0, position=(2.0, 4.0, 2.0, 2.0), specular=(0.5, 0.5, 0.5, 1))),
+               lights=(light(0, position=(2.0, 4.0, 2.0, 2.0), specular=(0.5, 0.5, 0.5, 1)),),
                front_material=material(specular=(1, 1, 1, 1), shininess=5.0))
     n = unit((0.2, 0.1, 1.0))
     vp = unit(L - P)
@@ -259,9 +202,9 @@ def test_positional_light(backend, shade):
 def test_attenuation(backend, shade):
     # kc=2, kl=1, kq=0.5 at d=2: 1 / (2 + 2 + 0.5*4) = 1/6, scaling the ambient term too
     st = state(shade_model=shade,
-               lights=lights(light(0, position=(0, 0, 1, 1), ambient=(0.6, 0.6, 0.6, 1),
-                                   specular=(0, 0, 0, 1), constant_attenuation=2.0,
-                                   linear_attenuation=1.0, quadratic_attenuation=0.5)))
+               lights=(light(0, position=(0, 0, 1, 1), ambient=(0.6, 0.6, 0.6, 1),
+                             specular=(0, 0, 0, 1), constant_attenuation=2.0,
+                             linear_attenuation=1.0, quadratic_attenuation=0.5),))
     want = 0.2 * 0.2 + (0.2 * 0.6 + 1.0 * 0.8 * 1.0) / 6.0
     expect(centre(render(backend, point(st, (0, 0, -1)))), (want, want, want, 1))
 
@@ -270,7 +213,7 @@ def test_attenuation(backend, shade):
 def test_spot_inside_and_outside(backend, shade):
     spot = light(0, position=(0, 0, 1, 1), spot_direction=(0, 0, -2), spot_cutoff=30.0,
                  spot_exponent=2.0, ambient=(0.5, 0.5, 0.5, 1), specular=(0, 0, 0, 1))
-    st = state(shade_model=shade, lights=lights(spot))
+    st = state(shade_model=shade, lights=(spot,))
     P = np.array([0.2, 0.0, -1.0])
     vp = unit(np.array([0, 0, 1.0]) - P)
     s = -vp @ (0, 0, -1)
@@ -287,11 +230,11 @@ def test_spot_on_directional_light(backend, shade):
     vp = np.array([0, math.sin(a), math.cos(a)])
     inside = light(0, position=(0, math.sin(a), math.cos(a), 0), spot_direction=(0, 0, -1),
                    spot_cutoff=30.0, spot_exponent=3.0, specular=(0, 0, 0, 1))
-    st = state(shade_model=shade, lights=lights(inside))
+    st = state(shade_model=shade, lights=(inside,))
     s = math.cos(a)  # dot(-VP, spot direction)
     want = 0.04 + s**3 * vp[2] * 0.8
     expect(centre(render(backend, quad(st))), (want, want, want, 1))
-    st = state(shade_model=shade, lights=lights(replace(inside, spot_cutoff=10.0)))
+    st = state(shade_model=shade, lights=(replace(inside, spot_cutoff=10.0),))
     expect(centre(render(backend, quad(st))), (0.04, 0.04, 0.04, 1))
 
 
@@ -301,18 +244,18 @@ def test_two_sided_lighting(backend, shade):
     back_light = light(1, position=(0, 0, -1, 0), diffuse=(0.5, 0.5, 0.5, 1), specular=(0, 0, 0, 1))
     front = material(diffuse=(0.8, 0.0, 0.0, 1), ambient=(0, 0, 0, 1))
     back = material(diffuse=(0.0, 0.6, 0.0, 0.5), ambient=(0, 0, 0.5, 1))
-    st = state(shade_model=shade, two_side=True, lights=lights(front_light, back_light),
+    st = state(shade_model=shade, two_side=True, lights=(front_light, back_light),
                front_material=front, back_material=back)
     # front face (CCW): normal +z, lit by light 0 with the front material
     expect(centre(render(backend, quad(st))), (0.8, 0.0, 0.0, 1.0))
     # back face (CW): negated normal, back material, lit by light 1
     expect(centre(render(backend, quad(st, cw=True))), (0.0, 0.6 * 0.5, 0.2 * 0.5, 0.5))
     # one-sided: the back face uses the front material and the normal as given
-    st1 = state(shade_model=shade, lights=lights(front_light, back_light), front_material=front,
+    st1 = state(shade_model=shade, lights=(front_light, back_light), front_material=front,
                 back_material=back)
     expect(centre(render(backend, quad(st1, cw=True))), (0.8, 0.0, 0.0, 1.0))
     # front_face = CW swaps which winding is the front
-    st2 = state(shade_model=shade, two_side=True, lights=lights(front_light, back_light),
+    st2 = state(shade_model=shade, two_side=True, lights=(front_light, back_light),
                 front_material=front, back_material=back, front_face=GL_CW)
     expect(centre(render(backend, quad(st2, cw=True))), (0.8, 0.0, 0.0, 1.0))
 
@@ -323,11 +266,11 @@ def test_shininess_zero(backend, shade):
     a = math.radians(80)
     lit = light(0, position=(0, math.sin(a), math.cos(a), 0), diffuse=(0, 0, 0, 1),
                 specular=(0.5, 0.25, 0.125, 1))
-    st = state(shade_model=shade, lights=lights(lit), light_model_ambient=(0, 0, 0, 1),
+    st = state(shade_model=shade, lights=(lit,), light_model_ambient=(0, 0, 0, 1),
                front_material=material(specular=(1, 1, 1, 1), shininess=0.0))
     expect(centre(render(backend, quad(st))), (0.5, 0.25, 0.125, 1))
     # light behind the surface: f_i = 0, no specular at all
-    st = state(shade_model=shade, lights=lights(replace(lit, position=(0, 0, -1, 0))),
+    st = state(shade_model=shade, lights=(replace(lit, position=(0, 0, -1, 0)),),
                light_model_ambient=(0, 0, 0, 1),
                front_material=material(specular=(1, 1, 1, 1), shininess=0.0))
     expect(centre(render(backend, quad(st))), (0, 0, 0, 1))
@@ -338,7 +281,7 @@ def test_local_viewer(backend, shade):
     P = np.array([0.5, 0.5, -1.0])
     lit = light(0, position=(0, 0, 1, 0), diffuse=(0, 0, 0, 1), specular=(1, 1, 1, 1))
     mat = material(specular=(1, 1, 1, 1), shininess=20.0)
-    common = dict(shade_model=shade, lights=lights(lit), light_model_ambient=(0, 0, 0, 1),
+    common = dict(shade_model=shade, lights=(lit,), light_model_ambient=(0, 0, 0, 1),
                   front_material=mat)
     # infinite viewer: h = normalize(VP + (0,0,1)) = (0,0,1), n.h = 1
     expect(centre(render(backend, point(state(**common), P))), (1, 1, 1, 1))
@@ -352,7 +295,7 @@ def test_local_viewer(backend, shade):
 def test_phong_reflection_model(backend, shade):
     a = math.radians(30)
     lit = light(0, position=(0, math.sin(a), math.cos(a), 0), diffuse=(0, 0, 0, 1))
-    common = dict(shade_model=shade, lights=lights(lit), light_model_ambient=(0, 0, 0, 1),
+    common = dict(shade_model=shade, lights=(lit,), light_model_ambient=(0, 0, 0, 1),
                   front_material=material(specular=(1, 1, 1, 1), shininess=8.0))
     blinn = math.cos(a / 2) ** 8  # n.h, h halfway between VP and the z axis
     phong = math.cos(a) ** 8  # r.v, r the reflection of VP about n, v = (0,0,1)
@@ -381,21 +324,21 @@ def test_color_material(backend, shade):
     vc = (0.2, 0.4, 0.6, 0.5)
     lit = light(0, position=(0, 0, 1, 0), specular=(0, 0, 0, 1))
     # AMBIENT_AND_DIFFUSE (the default mode) on FRONT_AND_BACK
-    st = state(shade_model=shade, lights=lights(lit), color_material=True)
+    st = state(shade_model=shade, lights=(lit,), color_material=True)
     want = np.array(vc[:3]) * 0.2 + np.array(vc[:3]) * 1.0
     expect(centre(render(backend, quad(st, color=vc))), (*want, 0.5))
     # EMISSION: emission replaced, the rest from the material
-    st = state(shade_model=shade, lights=lights(lit), color_material=True,
+    st = state(shade_model=shade, lights=(lit,), color_material=True,
                color_material_mode=GL_EMISSION)
     want = np.array(vc[:3]) + 0.04 + 0.8
     expect(centre(render(backend, quad(st, color=vc))), (*want, 1.0))
     # SPECULAR with shininess 0
-    st = state(shade_model=shade, lights=lights(replace(lit, specular=(1, 1, 1, 1), diffuse=(0, 0, 0, 1))),
+    st = state(shade_model=shade, lights=(replace(lit, specular=(1, 1, 1, 1), diffuse=(0, 0, 0, 1)),),
                color_material=True, color_material_mode=GL_SPECULAR)
     want = 0.04 + np.array(vc[:3])
     expect(centre(render(backend, quad(st, color=vc))), (*want, 1.0))
     # tracking the BACK material only: the front is untouched
-    st = state(shade_model=shade, lights=lights(lit), color_material=True,
+    st = state(shade_model=shade, lights=(lit,), color_material=True,
                color_material_face=GL_BACK)
     expect(centre(render(backend, quad(st, color=vc))), (0.84, 0.84, 0.84, 1.0))
 
@@ -404,7 +347,7 @@ def test_color_material(backend, shade):
 def test_separate_specular_added_after_texture(backend, shade):
     lit = light(0, position=(0, 0, 1, 0), diffuse=(0.5, 0.5, 0.5, 1), specular=(0.3, 0.3, 0.3, 1))
     tex = texture([[(0.5, 0.5, 0.5)]], GL_RGB, env_mode=GL_MODULATE)
-    common = dict(shade_model=shade, lights=lights(lit), light_model_ambient=(0, 0, 0, 1),
+    common = dict(shade_model=shade, lights=(lit,), light_model_ambient=(0, 0, 0, 1),
                   front_material=material(ambient=(0, 0, 0, 1), diffuse=(1, 1, 1, 1),
                                           specular=(1, 1, 1, 1), shininess=0.0),
                   texture=tex)
@@ -416,7 +359,7 @@ def test_separate_specular_added_after_texture(backend, shade):
 def test_per_vertex_clamp_before_interpolation(backend):
     # two vertices over-bright (2.0 -> clamped to 1), two dark: smooth centre = 0.5
     lit = light(0, position=(0, 0, 1, 0), diffuse=(1, 1, 1, 1), specular=(0, 0, 0, 1))
-    st = state(lights=lights(lit), light_model_ambient=(0, 0, 0, 1), color_material=True,
+    st = state(lights=(lit,), light_model_ambient=(0, 0, 0, 1), color_material=True,
                color_material_mode=GL_DIFFUSE, front_material=material(ambient=(0, 0, 0, 1)))
     colors = [(2, 2, 2, 1), (2, 2, 2, 1), (0, 0, 0, 1), (0, 0, 0, 1)]
     d = _draw(st, QUAD, (0, 0, 1), colors, (0, 0, 0, 1), TRIANGLES, [0, 1, 2, 0, 2, 3])
@@ -446,7 +389,7 @@ def test_flat_shading_takes_the_last_vertex(backend):
 
 def test_flat_lit_uses_the_last_vertex_normal(backend):
     lit = light(0, position=(0, 0, 1, 0), specular=(0, 0, 0, 1))
-    st = state(lights=lights(lit), shade_model=GL_FLAT, light_model_ambient=(0, 0, 0, 1))
+    st = state(lights=(lit,), shade_model=GL_FLAT, light_model_ambient=(0, 0, 0, 1))
     normals = [(0, 0, 1), (0, 0, 1), (0, 0.6, 0.8), (0, 0, 1)]
     d = _draw(st, QUAD, normals, (1, 1, 1, 1), (0, 0, 0, 1), TRIANGLES, [0, 1, 2])
     img = render(backend, d)
@@ -473,10 +416,10 @@ def test_smooth_interpolates_vertex_colours(backend):
 @pytest.mark.parametrize("shade", SMOOTH_SHADES, ids=shade_id)
 def test_normal_scaling_rules(backend, shade):
     lit = light(0, position=(0, 0, 1, 0), specular=(0, 0, 0, 1))
-    common = dict(shade_model=shade, lights=lights(lit), light_model_ambient=(0, 0, 0, 1))
+    common = dict(shade_model=shade, lights=(lit,), light_model_ambient=(0, 0, 0, 1))
     mv = np.diag([0.5, 0.5, 0.5, 1.0])  # uniform scale: normals come out 2x long
     # as is: GL does not normalise, n.VP = 2 -> diffuse 1.6 clamps; use a dim light
-    dim = dict(common, lights=lights(replace(lit, diffuse=(0.25, 0.25, 0.25, 1))))
+    dim = dict(common, lights=(replace(lit, diffuse=(0.25, 0.25, 0.25, 1)),))
     expect(centre(render(backend, quad(state(**dim), modelview=mv))), (0.4, 0.4, 0.4, 1))
     expect(centre(render(backend, quad(state(rescale_normal=True, **dim), modelview=mv))),
            (0.2, 0.2, 0.2, 1))
@@ -650,7 +593,7 @@ def test_texgen_sphere_map(backend):
 def test_bump_map_flat_height_changes_nothing(backend):
     lit = light(0, position=(0, 0.6, 0.8, 0), specular=(0, 0, 0, 1))
     flat = texture(np.full((4, 4, 1), 0.5, np.float32), GL_LUMINANCE, name=500)
-    common = dict(shade_model=GL_PER_FRAGMENT_GLFIXED, lights=lights(lit))
+    common = dict(shade_model=GL_PER_FRAGMENT_GLFIXED, lights=(lit,))
     plain = centre(render(backend, quad(state(**common))))
     bumped = centre(render(backend, quad(state(bump_map=flat, bump_scale=1.0, **common))))
     assert np.all(np.abs(plain.astype(int) - bumped.astype(int)) <= 1)
@@ -663,7 +606,7 @@ def test_bump_map_slope_tilts_the_normal(backend):
     bump = texture(ramp, GL_LUMINANCE, name=501, mag_filter=GL_LINEAR, min_filter=GL_LINEAR,
                    wrap_s=GL_CLAMP_TO_EDGE)
     lit = light(0, position=(-1, 0, 1, 0), specular=(0, 0, 0, 1))
-    st = state(shade_model=GL_PER_FRAGMENT_GLFIXED, lights=lights(lit),
+    st = state(shade_model=GL_PER_FRAGMENT_GLFIXED, lights=(lit,),
                light_model_ambient=(0, 0, 0, 1), bump_map=bump, bump_scale=2.0)
     # n' . VP = 1 for n' = (-1,0,1)/sqrt2; without the bump it would be 1/sqrt 2
     expect(centre(render(backend, quad(st))), (0.8, 0.8, 0.8, 1), tol=2)
@@ -723,7 +666,7 @@ def test_blending(backend):
 
 def test_program_cache_and_uniform_block(backend):
     lit = light(0, position=(0, 0, 1, 0), specular=(0, 0, 0, 1))
-    a = state(lights=lights(lit), shade_model=GL_PER_FRAGMENT_GLFIXED, local_viewer=True)
+    a = state(lights=(lit,), shade_model=GL_PER_FRAGMENT_GLFIXED, local_viewer=True)
     render(backend, quad(a))
     built = backend.stats["programs_built"]
     writes = backend.stats["block_writes"]
@@ -732,7 +675,7 @@ def test_program_cache_and_uniform_block(backend):
     assert backend.stats["programs_built"] == built
     assert backend.stats["block_writes"] == writes
     # only numbers change: same program, one block write, the new colour shows
-    b = state(lights=lights(replace(lit, diffuse=(0.5, 0.25, 0.0, 1))),
+    b = state(lights=(replace(lit, diffuse=(0.5, 0.25, 0.0, 1)),),
               shade_model=GL_PER_FRAGMENT_GLFIXED, local_viewer=True,
               front_material=material(shininess=50.0, emission=(0.1, 0.1, 0.1, 1)))
     assert program_key(a) == program_key(b)
@@ -741,14 +684,14 @@ def test_program_cache_and_uniform_block(backend):
     assert backend.stats["block_writes"] == writes + 1
     expect(centre(img), (0.1 + 0.04 + 0.4, 0.1 + 0.04 + 0.2, 0.14, 1))
     # a structural change builds a new program
-    c = state(lights=lights(replace(lit, position=(0, 0, 1, 1))),
+    c = state(lights=(replace(lit, position=(0, 0, 1, 1)),),
               shade_model=GL_PER_FRAGMENT_GLFIXED, local_viewer=True)
     render(backend, quad(c))
     assert backend.stats["programs_built"] == built + 1
 
 
 def test_block_layout_matches_glsl(backend):
-    prog = backend.program_for(state(lights=lights(light(0))))
+    prog = backend.program_for(state(lights=(light(0),)))
     assert prog.block_size == BLOCK_SIZE
 
 
@@ -851,7 +794,7 @@ def test_matches_mesa_fixed_function(ctx, case, tmp_path):
     from glfixed.testing import assert_images_close
 
     size = 64
-    ls = lights(
+    ls = (
         light(0, position=(0.5, 0.8, 1, 0)),
         light(1, position=(-1, 0.5, -1.5, 1), diffuse=(0.3, 0.6, 0.9, 1), specular=(0.5, 0.5, 0.2, 1),
               ambient=(0.1, 0.05, 0, 1), spot_direction=(0.5, -0.25, -0.5), spot_cutoff=40.0,

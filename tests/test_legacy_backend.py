@@ -13,86 +13,19 @@ import pytest
 
 from glfixed import constants as C
 from glfixed.contexts.compat import compat_available
-from glfixed.frame import POINTS, TRIANGLES, Clear, Draw, Frame, LightState, MaterialState, RenderState
+from glfixed.frame import POINTS, TRIANGLES, Clear, Draw, Frame, LightState, MaterialState
 from glfixed.frame import TexGenState, TextureImage, TextureState
 from glfixed.tracker import defaults as D
 
-W = H = 8
+import frames
+
+W, H = frames.WIDTH, frames.HEIGHT  # the viewport frames.state() gives
 
 _ok, _reason = compat_available()
 pytestmark = pytest.mark.skipif(not _ok, reason=f"no compatibility context: {_reason}")
 
 
-# -- frame building, from the one table of defaults ---------------------------
-
-
-def make_light(i: int, **kw) -> LightState:
-    d = D.light_defaults(i)
-    base = dict(
-        enabled=False,
-        ambient=d[C.GL_AMBIENT],
-        diffuse=d[C.GL_DIFFUSE],
-        specular=d[C.GL_SPECULAR],
-        position=d[C.GL_POSITION],
-        spot_direction=d[C.GL_SPOT_DIRECTION],
-        spot_exponent=d[C.GL_SPOT_EXPONENT][0],
-        spot_cutoff=d[C.GL_SPOT_CUTOFF][0],
-        constant_attenuation=d[C.GL_CONSTANT_ATTENUATION][0],
-        linear_attenuation=d[C.GL_LINEAR_ATTENUATION][0],
-        quadratic_attenuation=d[C.GL_QUADRATIC_ATTENUATION][0],
-    )
-    base.update(kw)
-    return LightState(**base)
-
-
-def make_material(**kw) -> MaterialState:
-    m = D.MATERIAL_DEFAULTS
-    base = dict(
-        ambient=m[C.GL_AMBIENT],
-        diffuse=m[C.GL_DIFFUSE],
-        specular=m[C.GL_SPECULAR],
-        emission=m[C.GL_EMISSION],
-        shininess=m[C.GL_SHININESS][0],
-    )
-    base.update(kw)
-    return MaterialState(**base)
-
-
-def make_state(lights=(), **kw) -> RenderState:
-    r = D.RASTER_DEFAULTS
-    lm = D.LIGHT_MODEL_DEFAULTS
-    all_lights = list(lights) + [make_light(i) for i in range(len(lights), D.MAX_LIGHTS)]
-    base = dict(
-        lighting=False,
-        lights=tuple(all_lights),
-        light_model_ambient=lm[C.GL_LIGHT_MODEL_AMBIENT],
-        local_viewer=bool(lm[C.GL_LIGHT_MODEL_LOCAL_VIEWER][0]),
-        two_side=bool(lm[C.GL_LIGHT_MODEL_TWO_SIDE][0]),
-        separate_specular=lm[C.GL_LIGHT_MODEL_COLOR_CONTROL][0] == C.GL_SEPARATE_SPECULAR_COLOR,
-        specular_model=int(lm[C.GL_LIGHT_MODEL_SPECULAR_GLFIXED][0]),
-        front_material=make_material(),
-        back_material=make_material(),
-        color_material=D.CAPABILITIES[C.GL_COLOR_MATERIAL],
-        color_material_face=r[C.GL_COLOR_MATERIAL_FACE],
-        color_material_mode=r[C.GL_COLOR_MATERIAL_PARAMETER],
-        normalize=D.CAPABILITIES[C.GL_NORMALIZE],
-        rescale_normal=D.CAPABILITIES[C.GL_RESCALE_NORMAL],
-        shade_model=r[C.GL_SHADE_MODEL],
-        viewport=(0, 0, W, H),
-        cull_face=D.CAPABILITIES[C.GL_CULL_FACE],
-        cull_face_mode=r[C.GL_CULL_FACE_MODE],
-        front_face=r[C.GL_FRONT_FACE],
-        depth_test=D.CAPABILITIES[C.GL_DEPTH_TEST],
-        depth_func=r[C.GL_DEPTH_FUNC],
-        depth_mask=r[C.GL_DEPTH_WRITEMASK],
-        blend=D.CAPABILITIES[C.GL_BLEND],
-        blend_src=r[C.GL_BLEND_SRC],
-        blend_dst=r[C.GL_BLEND_DST],
-        point_size=r[C.GL_POINT_SIZE],
-        line_width=r[C.GL_LINE_WIDTH],
-    )
-    base.update(kw)
-    return RenderState(**base)
+# -- frame building (states come from frames.py) --------------------------------
 
 
 def make_draw(state, positions, normals=None, colors=None, texcoords=None, *, modelview=None, vpp=TRIANGLES, indices=None):
@@ -182,7 +115,7 @@ def test_info_reports_compatibility_profile(backend):
 
 def test_clear_and_orientation(backend):
     # lower half red, upper half green: row 0 of read_color is the bottom
-    state = make_state(depth_test=True)  # GL writes depth only with the test on
+    state = frames.state(depth_test=True)  # GL writes depth only with the test on
     bottom = make_draw(state, [(-1, -1, 0), (1, -1, 0), (1, 0, 0), (-1, 0, 0)], colors=[(1, 0, 0, 1)] * 4, indices=QUAD_TRIS)
     top = make_draw(state, [(-1, 0, 0), (1, 0, 0), (1, 1, 0), (-1, 1, 0)], colors=[(0, 1, 0, 1)] * 4, indices=QUAD_TRIS)
     backend.execute(frame_of(bottom, top, clear=(0, 0, 1, 1)))
@@ -196,15 +129,15 @@ def test_clear_and_orientation(backend):
 
 
 def test_lit_quad_matches_lighting_equation(backend):
-    light = make_light(
+    light = frames.light(
         0, enabled=True, position=(1.0, 1.0, 1.0, 0.0), ambient=(0.1, 0.2, 0.3, 1.0),
         diffuse=(0.9, 0.7, 0.5, 1.0), specular=(1.0, 1.0, 1.0, 1.0),
     )
-    mat = make_material(
+    mat = frames.material(
         ambient=(0.3, 0.3, 0.3, 1.0), diffuse=(0.6, 0.5, 0.4, 1.0), specular=(0.5, 0.5, 0.5, 1.0),
         emission=(0.05, 0.0, 0.0, 1.0), shininess=10.0,
     )
-    state = make_state([light], lighting=True, front_material=mat, back_material=mat)
+    state = frames.state([light], lighting=True, front_material=mat, back_material=mat)
     backend.execute(frame_of(make_draw(state, QUAD, indices=QUAD_TRIS)))
     img = backend.read_color().astype(np.float64)
     expected = to_lsb(lit_color((0, 0, 0), (0, 0, 1), light, mat, state.light_model_ambient))
@@ -224,12 +157,12 @@ def test_positional_light_is_in_eye_space(backend):
     transform it again by the draw's modelview (here rotated and translated)."""
     modelview = _rotation_z(90.0)
     modelview[:3, 3] = (0.25, -0.125, -0.5)
-    light = make_light(
+    light = frames.light(
         0, enabled=True, position=(0.2, -0.3, 0.6, 1.0), diffuse=(1.0, 0.8, 0.6, 1.0),
         specular=(0.7, 0.7, 0.7, 1.0), linear_attenuation=0.5,
     )
-    mat = make_material(specular=(0.6, 0.6, 0.6, 1.0), shininess=8.0)
-    state = make_state([light], lighting=True, front_material=mat, back_material=mat)
+    mat = frames.material(specular=(0.6, 0.6, 0.6, 1.0), shininess=8.0)
+    state = frames.state([light], lighting=True, front_material=mat, back_material=mat)
 
     pixels = [(1, 1), (6, 2), (3, 5), (5, 6), (2, 3)]
     eye_z = [-0.3, 0.1, -0.1, 0.2, 0.0]
@@ -259,9 +192,9 @@ def test_positional_light_is_in_eye_space(backend):
 
 
 def test_color_material_tracks_the_color_array(backend):
-    light = make_light(0, enabled=True, position=(0.0, 0.6, 0.8, 0.0), ambient=(0.2, 0.2, 0.2, 1.0))
-    mat = make_material(ambient=(1.0, 0.0, 0.0, 1.0), diffuse=(1.0, 0.0, 0.0, 1.0))  # overridden
-    state = make_state([light], lighting=True, front_material=mat, back_material=mat, color_material=True)
+    light = frames.light(0, enabled=True, position=(0.0, 0.6, 0.8, 0.0), ambient=(0.2, 0.2, 0.2, 1.0))
+    mat = frames.material(ambient=(1.0, 0.0, 0.0, 1.0), diffuse=(1.0, 0.0, 0.0, 1.0))  # overridden
+    state = frames.state([light], lighting=True, front_material=mat, back_material=mat, color_material=True)
     vertex_color = (0.2, 0.9, 0.4, 0.6)
     backend.execute(frame_of(make_draw(state, QUAD, colors=[vertex_color] * 4, indices=QUAD_TRIS)))
     img = backend.read_color().astype(np.float64)
@@ -271,10 +204,10 @@ def test_color_material_tracks_the_color_array(backend):
 
 
 def test_two_side_lights_back_faces_with_back_material(backend):
-    light = make_light(0, enabled=True, position=(0.3, 0.0, -1.0, 0.0))  # behind the quad
-    front = make_material(diffuse=(1.0, 1.0, 1.0, 1.0))
-    back = make_material(ambient=(0.1, 0.3, 0.2, 1.0), diffuse=(0.2, 0.4, 0.9, 1.0), emission=(0.1, 0.0, 0.0, 1.0))
-    state = make_state([light], lighting=True, two_side=True, front_material=front, back_material=back)
+    light = frames.light(0, enabled=True, position=(0.3, 0.0, -1.0, 0.0))  # behind the quad
+    front = frames.material(diffuse=(1.0, 1.0, 1.0, 1.0))
+    back = frames.material(ambient=(0.1, 0.3, 0.2, 1.0), diffuse=(0.2, 0.4, 0.9, 1.0), emission=(0.1, 0.0, 0.0, 1.0))
+    state = frames.state([light], lighting=True, two_side=True, front_material=front, back_material=back)
     clockwise = [0, 2, 1, 0, 3, 2]  # back-facing under the default GL_CCW front face
     backend.execute(frame_of(make_draw(state, QUAD, indices=clockwise)))
     img = backend.read_color().astype(np.float64)
@@ -283,7 +216,7 @@ def test_two_side_lights_back_faces_with_back_material(backend):
 
 
 def test_flat_shading_uses_the_last_vertex(backend):
-    state = make_state(shade_model=C.GL_FLAT)
+    state = frames.state(shade_model=C.GL_FLAT)
     colors = [(1, 0, 0, 1), (0, 1, 0, 1), (0, 0, 1, 1)]
     backend.execute(frame_of(make_draw(state, [(-1, -1, 0), (3, -1, 0), (-1, 3, 0)], colors=colors)))
     assert (backend.read_color() == [0, 0, 255, 255]).all()
@@ -303,7 +236,7 @@ def test_texture_replace_rgb_row0_is_bottom(backend):
         [[(1, 0, 0), (0, 1, 0)],  # row 0: t = 0, the bottom
          [(0, 0, 1), (1, 1, 1)]], np.float32
     )
-    state = make_state(texture=_texture(texels, C.GL_RGB, C.GL_REPLACE, name=1))
+    state = frames.state(texture=_texture(texels, C.GL_RGB, C.GL_REPLACE, name=1))
     tc = [(0, 0), (1, 0), (1, 1), (0, 1)]
     backend.execute(frame_of(make_draw(state, QUAD, texcoords=tc, indices=QUAD_TRIS)))
     img = backend.read_color()
@@ -314,7 +247,7 @@ def test_texture_replace_rgb_row0_is_bottom(backend):
 
 def test_texture_modulate_luminance(backend):
     lum = np.full((1, 1, 1), 0.5, np.float32)
-    state = make_state(texture=_texture(lum, C.GL_LUMINANCE, C.GL_MODULATE, name=2))
+    state = frames.state(texture=_texture(lum, C.GL_LUMINANCE, C.GL_MODULATE, name=2))
     colors = [(1.0, 0.6, 0.2, 0.8)] * 4
     backend.execute(frame_of(make_draw(state, QUAD, colors=colors, texcoords=[(0.5, 0.5)] * 4, indices=QUAD_TRIS)))
     img = backend.read_color().astype(np.float64)
@@ -332,7 +265,7 @@ def test_eye_linear_texgen_plane_is_in_eye_space(backend):
         TexGenState(enabled=(i == 0), mode=C.GL_EYE_LINEAR, object_plane=(1.0, 0.0, 0.0, 0.0), eye_plane=plane)
         for i in range(4)
     )
-    state = make_state(texture=dataclasses.replace(tex, wrap_s=C.GL_CLAMP_TO_EDGE), texgen=gens)
+    state = frames.state(texture=dataclasses.replace(tex, wrap_s=C.GL_CLAMP_TO_EDGE), texgen=gens)
     modelview = np.eye(4)
     modelview[0, 3] = 0.5  # object x = eye x - 0.5; the quad still covers the viewport
     big = [(-2, -1, 0), (2, -1, 0), (2, 1, 0), (-2, 1, 0)]
@@ -345,7 +278,7 @@ def test_eye_linear_texgen_plane_is_in_eye_space(backend):
 def test_phong_reflection_is_unsupported(backend):
     from glfixed.backends.legacy import UnsupportedByMesa, unsupported_reason
 
-    state = make_state([make_light(0, enabled=True)], lighting=True, specular_model=C.GL_PHONG_REFLECTION_GLFIXED)
+    state = frames.state([frames.light(0, enabled=True)], lighting=True, specular_model=C.GL_PHONG_REFLECTION_GLFIXED)
     assert unsupported_reason(state)
     with pytest.raises(UnsupportedByMesa):
         backend.execute(frame_of(make_draw(state, QUAD, indices=QUAD_TRIS)))
@@ -383,7 +316,7 @@ def test_mipmap_levels_are_uploaded(backend):
         levels=(TextureImage(level0), TextureImage(level1)),
         min_filter=C.GL_NEAREST_MIPMAP_NEAREST,
     )
-    state = make_state(texture=tex)
+    state = frames.state(texture=tex)
     tc = [(0, 0), (8, 0), (8, 8), (0, 8)]  # 2 texels of level 0 per pixel: level 1
     backend.execute(frame_of(make_draw(state, QUAD, texcoords=tc, indices=QUAD_TRIS)))
     assert (backend.read_color()[..., :3] == [0, 255, 0]).all()
