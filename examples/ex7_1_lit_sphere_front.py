@@ -5,7 +5,7 @@ placed on the lights' side (gluLookAt from negative z), so the two
 highlights and the blue fill light show.
 """
 
-from ex7_1_lit_sphere import display, init, main  # noqa: F401  (same scene)
+from ex7_1_lit_sphere import main  # the same init() and display()
 
 from glfixed.gl import *  # noqa: F403
 from glfixed.glu import *  # noqa: F403

@@ -3,11 +3,14 @@ size for the whole session, and :func:`render`, which draws a scene function
 (plain ``glfixed.gl`` calls) on one of them.
 
 The glfixed pytest plugin (``image_compare``, ``--glfixed-diff-dir``) is
-registered by its ``pytest11`` entry point, not here.
+registered by its ``pytest11`` entry point when glfixed is installed (``make
+test`` installs it); only a checkout run without installing registers it here,
+since registering it twice is an error.
 """
 
 from __future__ import annotations
 
+import importlib.metadata
 from collections.abc import Callable
 from dataclasses import dataclass, field
 
@@ -18,6 +21,10 @@ import pytest
 
 import glfixed
 from glfixed.frame import Draw, Frame, RenderState
+
+pytest_plugins = [] if any(
+    entry.value == "glfixed.pytest_plugin" for entry in importlib.metadata.entry_points(group="pytest11")
+) else ["glfixed.pytest_plugin"]
 
 #: the backends the image tests compare
 BACKENDS = ("egl", "cpu", "legacy")

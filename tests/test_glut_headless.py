@@ -9,7 +9,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from _glut_helpers import PROGRAM, ROOT, frames, load_png, run
+from _glut_helpers import PROGRAM, frames, load_png, run
 from glfixed import glut
 from glfixed.testing import assert_images_close
 

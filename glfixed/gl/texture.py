@@ -19,8 +19,6 @@ import numpy as np
 from glfixed.constants import *  # noqa: F403
 from glfixed.errors import GLError
 from glfixed.gl._current import outside_begin_end, tracker
-from glfixed.tracker import defaults
-from glfixed.tracker.textures import PIXEL_DTYPES, box_downsample, to_base_format, unpack_pixels
 
 __all__ = [
     "glGenTextures", "glDeleteTextures", "glBindTexture", "glIsTexture",

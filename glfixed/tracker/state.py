@@ -7,7 +7,6 @@ into :class:`~glfixed.frame.Draw` commands that carry an immutable
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass, replace
 
 import numpy as np
@@ -490,7 +489,3 @@ class Tracker:
         if isinstance(value, bool):
             return (int(value),)
         return (value,)
-
-    @staticmethod
-    def finite(*values: float) -> bool:
-        return all(math.isfinite(v) for v in values)
