@@ -98,7 +98,7 @@ def create_backend(width: int, height: int, backend: str = "auto") -> tuple[Back
     from glfixed.contexts.headless import create_headless
 
     ctx, platform = create_headless(backend)
-    return GpuBackend(ctx, width, height), platform
+    return GpuBackend(ctx, width, height, owns_context=True), platform
 
 
 def create_context(width: int, height: int, backend: str = "auto") -> Context:

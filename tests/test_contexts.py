@@ -4,6 +4,7 @@ and a non-editable install that finds its shaders."""
 from __future__ import annotations
 
 import os
+import shutil
 import subprocess
 import sys
 import sysconfig
@@ -98,7 +99,11 @@ def test_non_editable_install_in_a_fresh_venv(tmp_path):
     site = Path(subprocess.run([python, "-c", "import sysconfig; print(sysconfig.get_paths()['purelib'])"],
                                check=True, capture_output=True, text=True).stdout.strip())
     (site / "borrowed_dependencies.pth").write_text(sysconfig.get_paths()["purelib"] + "\n")
-    subprocess.run([python, "-m", "pip", "install", "-q", "--no-deps", str(REPO)],
+    # a copy of the sources, so that pip's build/ folder does not land in the checkout
+    source = tmp_path / "source"
+    shutil.copytree(REPO, source, ignore=shutil.ignore_patterns(
+        ".git", ".venv", "build", "out", "*.egg-info", "__pycache__", ".pytest_cache", "assets"))
+    subprocess.run([python, "-m", "pip", "install", "-q", "--no-deps", str(source)],
                    check=True, cwd=tmp_path, env={**os.environ, "PIP_DISABLE_PIP_VERSION_CHECK": "1"})
     script = textwrap.dedent("""
         import glfixed
@@ -132,3 +137,17 @@ def test_two_gpu_contexts_keep_their_own_framebuffers():
     finally:
         a.release()
         b.release()
+
+
+def test_released_contexts_give_their_memory_back():
+    """Each headless context owns its GL context: releasing it frees it (measured:
+    without that, 30 contexts of 256x256 kept about 78 MB)."""
+
+    def rss_mb() -> float:
+        return int(Path("/proc/self/statm").read_text().split()[1]) * os.sysconf("SC_PAGE_SIZE") / 1e6
+
+    glfixed.create_context(256, 256, backend="egl").release()  # first-use costs: driver, shader cache
+    before = rss_mb()
+    for _ in range(30):
+        glfixed.create_context(256, 256, backend="egl").release()
+    assert rss_mb() - before < 25

@@ -331,12 +331,6 @@ def test_frame_size_change_resizes(backend):
         backend.resize(W, H)
 
 
-def test_mesa_sphere_fps_measures():
-    from glfixed.backends.legacy_bench import mesa_sphere_fps
-
-    assert mesa_sphere_fps(32, 32, lights=8, change_color_every_frame=True, seconds=0.2, batches=2) > 0
-
-
 def test_pyopengl_loaded_with_another_platform_is_a_clear_error(tmp_path):
     """compat must be imported before OpenGL.GL; if it is not, ContextError says so."""
     import os

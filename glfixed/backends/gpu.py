@@ -340,13 +340,16 @@ class GpuBackend:
         width, height: framebuffer size in pixels.
         framebuffer: render here (e.g. a window's ``ctx.screen``); None creates an
             offscreen RGBA8 colour + 24-bit depth framebuffer owned by the backend.
+        owns_context: release ``ctx`` itself in :meth:`release` (a headless
+            context made for this backend; a window's context belongs to the window).
     """
 
     name = "gpu"
 
     def __init__(self, ctx: moderngl.Context, width: int, height: int,
-                 framebuffer: moderngl.Framebuffer | None = None) -> None:
+                 framebuffer: moderngl.Framebuffer | None = None, owns_context: bool = False) -> None:
         self.ctx = ctx
+        self.owns_context = owns_context
         self._setup(width, height, framebuffer)
 
     @_in_context
@@ -640,3 +643,8 @@ class GpuBackend:
         self._samplers.clear()
         self._ubo.release()
         self._release_fbo()
+        if self.owns_context:
+            loader = getattr(self.ctx, "_glfixed_loader", None)
+            self.ctx.release()
+            if loader is not None:
+                loader.release()

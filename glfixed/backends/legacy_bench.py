@@ -1,40 +1,35 @@
-"""Frames per second of Mesa's own fixed function drawing a lit sphere.
+"""Mesa's own fixed function drawing the benchmark sphere: the baseline of ``make bench``.
 
-The baseline beside glfixed's numbers in ``make bench``: the system GLU's
-``gluSphere(0.5, 64, 64)`` (64 slices x 64 stacks, as in the textbook's example
-7-1) lit by 1 or 8 lights, on the compatibility context of
+The system GLU's ``gluSphere(0.5, 64, 64)`` (64 slices x 64 stacks, as in the
+textbook's example 7-1) lit by 1 to 8 lights, on the compatibility context of
 :mod:`glfixed.contexts.compat`, with ``glFinish`` every frame.
 
-Path: the sphere is compiled once into a display list and each frame calls
-it.  Mesa stores display-list geometry in a VBO, so this is how legacy code
-draws static geometry at its fastest, and the fair counterpart of glfixed
-drawing a cached mesh.  ``path="immediate"`` calls ``gluSphere`` every frame
-instead (one Python call; GLU's C code then issues ~8k glVertex/glNormal calls
-into Mesa's immediate-mode buffer).  Measured here (Mesa 22.3.6 llvmpipe, 2
-cores, 512x512): both paths within noise of each other, 260-330 fps, for 1 and
-8 lights alike: at this size clearing, rasterizing and glFinish dominate, not
-the 8k-triangle vertex work.
+The sphere is compiled once into a display list and each frame calls it: Mesa
+stores display-list geometry in a VBO, so this is how legacy code draws static
+geometry at its fastest (calling ``gluSphere`` every frame measured the same
+here, within noise: at 512x512 clearing, rasterizing and glFinish dominate).
 
-Per frame: clear colour and depth, optionally set a new diffuse colour of
-LIGHT0 (``change_color_every_frame``: the cost of a state change between
-frames), call the list, ``glFinish``.
+Per frame: clear colour and depth, optionally give LIGHT0 a new diffuse colour
+(the cost of a state change between frames), call the list, ``glFinish``.
+
+:func:`frustum` and :func:`lights_setup` take the GL module as an argument, so
+the same code sets up ``glfixed.gl`` for glfixed's side of the benchmark.
 """
 
 from __future__ import annotations
 
 import math
-import statistics
-import time
 
 from glfixed.contexts.compat import create_compat_context
 
 
 def frustum(GL, width: int, height: int) -> None:  # noqa: N803 (the GL module)
+    """A 30-degree perspective looking at the origin from z = 2.5."""
     GL.glMatrixMode(GL.GL_PROJECTION)
     GL.glLoadIdentity()
     aspect = width / height
     near = 1.0
-    half = near * math.tan(math.radians(30.0) / 2)  # 30 degree vertical field of view
+    half = near * math.tan(math.radians(30.0) / 2)
     GL.glFrustum(-half * aspect, half * aspect, -half, half, near, 10.0)
     GL.glMatrixMode(GL.GL_MODELVIEW)
     GL.glLoadIdentity()
@@ -42,6 +37,7 @@ def frustum(GL, width: int, height: int) -> None:  # noqa: N803 (the GL module)
 
 
 def lights_setup(GL, count: int) -> None:  # noqa: N803
+    """``count`` directional lights around the viewer, and a shiny material."""
     GL.glEnable(GL.GL_LIGHTING)
     for i in range(8):
         light = GL.GL_LIGHT0 + i
@@ -49,7 +45,6 @@ def lights_setup(GL, count: int) -> None:  # noqa: N803
             GL.glDisable(light)
             continue
         a = 2 * math.pi * i / max(count, 1)
-        # directional lights around the viewer, all with diffuse and specular
         GL.glLightfv(light, GL.GL_POSITION, (math.cos(a), math.sin(a), 1.0, 0.0))
         GL.glLightfv(light, GL.GL_DIFFUSE, (0.6 / count + 0.2, 0.5, 0.4, 1.0))
         GL.glLightfv(light, GL.GL_SPECULAR, (0.5, 0.5, 0.5, 1.0))
@@ -59,36 +54,29 @@ def lights_setup(GL, count: int) -> None:  # noqa: N803
     GL.glMaterialf(GL.GL_FRONT, GL.GL_SHININESS, 40.0)
 
 
-def mesa_sphere_fps(
-    width: int,
-    height: int,
-    lights: int = 1,
-    change_color_every_frame: bool = False,
-    seconds: float = 2.0,
-    *,
-    batches: int = 5,
-    path: str = "display_list",
-) -> float:
-    """Median frames per second over ``batches`` timed batches of ``seconds / batches``.
+def light_colour(frame_no: int) -> tuple[float, float, float, float]:
+    """LIGHT0's diffuse colour in frame ``frame_no`` of a colour-changing run."""
+    g = (frame_no % 64) / 63.0
+    return (0.8, g, 1.0 - g, 1.0)
 
-    Args:
-        lights: enabled lights, 1 to 8.
-        change_color_every_frame: set a new diffuse colour of LIGHT0 before every frame.
-        path: ``"display_list"`` (default, see the module docstring) or ``"immediate"``.
+
+class MesaSphere:
+    """The benchmark sphere on Mesa's fixed function; :meth:`frame` draws one frame.
 
     Raises:
         ContextError: no compatibility context (PyOpenGL or Mesa's EGL missing).
     """
-    if not 1 <= lights <= 8:
-        raise ValueError(f"lights must be 1..8, got {lights}")
-    if path not in ("display_list", "immediate"):
-        raise ValueError(f"path must be 'display_list' or 'immediate', got {path!r}")
-    ctx = create_compat_context(width, height)
-    try:
+
+    def __init__(self, width: int, height: int, lights: int = 1, change_color_every_frame: bool = False) -> None:
+        if not 1 <= lights <= 8:
+            raise ValueError(f"lights must be 1..8, got {lights}")
         from OpenGL import GLU
 
-        GL = ctx.GL
-        with ctx.current():
+        self.ctx = create_compat_context(width, height)
+        self.change_color = change_color_every_frame
+        self.frame_no = 0
+        GL = self.GL = self.ctx.GL
+        with self.ctx.current():
             GL.glViewport(0, 0, width, height)
             GL.glEnable(GL.GL_DEPTH_TEST)
             GL.glClearColor(0.0, 0.0, 0.0, 1.0)
@@ -96,53 +84,31 @@ def mesa_sphere_fps(
             lights_setup(GL, lights)
             quadric = GLU.gluNewQuadric()
             GLU.gluQuadricNormals(quadric, GLU.GLU_SMOOTH)
-            sphere_list = 0
-            if path == "display_list":
-                sphere_list = GL.glGenLists(1)
-                GL.glNewList(sphere_list, GL.GL_COMPILE)
-                GLU.gluSphere(quadric, 0.5, 64, 64)
-                GL.glEndList()
-            bits = GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT
-            frame_no = 0
-
-            def frame() -> None:
-                nonlocal frame_no
-                GL.glClear(bits)
-                if change_color_every_frame:
-                    g = (frame_no % 64) / 63.0
-                    GL.glLightfv(GL.GL_LIGHT0, GL.GL_DIFFUSE, (0.8, g, 1.0 - g, 1.0))
-                if sphere_list:
-                    GL.glCallList(sphere_list)
-                else:
-                    GLU.gluSphere(quadric, 0.5, 64, 64)
-                GL.glFinish()
-                frame_no += 1
-
-            for _ in range(5):  # warm up: Mesa compiles its fixed-function programs lazily
-                frame()
-            batch_seconds = max(seconds / batches, 1e-3)
-            rates = []
-            for _ in range(batches):
-                count = 0
-                start = time.perf_counter()
-                while True:
-                    frame()
-                    count += 1
-                    elapsed = time.perf_counter() - start
-                    if elapsed >= batch_seconds:
-                        break
-                rates.append(count / elapsed)
-            if sphere_list:
-                GL.glDeleteLists(sphere_list, 1)
+            self.sphere_list = GL.glGenLists(1)
+            GL.glNewList(self.sphere_list, GL.GL_COMPILE)
+            GLU.gluSphere(quadric, 0.5, 64, 64)
+            GL.glEndList()
             GLU.gluDeleteQuadric(quadric)
-        return statistics.median(rates)
-    finally:
-        ctx.release()
 
+    def frame(self) -> None:
+        GL = self.GL
+        with self.ctx.current():
+            GL.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT)
+            if self.change_color:
+                GL.glLightfv(GL.GL_LIGHT0, GL.GL_DIFFUSE, light_colour(self.frame_no))
+            GL.glCallList(self.sphere_list)
+            GL.glFinish()
+        self.frame_no += 1
 
-if __name__ == "__main__":
-    for n in (1, 8):
-        for change in (False, True):
-            for p in ("display_list", "immediate"):
-                fps = mesa_sphere_fps(512, 512, n, change, 2.0, path=p)
-                print(f"512x512 lights={n} change_color={change!s:5} {p:12}: {fps:8.1f} fps")
+    def read_color(self):
+        """The last frame, as the legacy backend reads it (row 0 at the bottom)."""
+        import numpy as np
+
+        with self.ctx.current():
+            data = self.GL.glReadPixels(0, 0, self.ctx.width, self.ctx.height, self.GL.GL_RGBA, self.GL.GL_UNSIGNED_BYTE)
+        return np.frombuffer(bytes(data), dtype=np.uint8).reshape(self.ctx.height, self.ctx.width, 4)
+
+    def close(self) -> None:
+        with self.ctx.current():
+            self.GL.glDeleteLists(self.sphere_list, 1)
+        self.ctx.release()
