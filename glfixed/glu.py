@@ -132,6 +132,8 @@ def _draw(quad: GLUquadric, build: Callable[..., list]) -> None:
     except ValueError:
         quad._error(GLU_INVALID_VALUE)
         return
+    if t.lists.intercept(t.draw_primitives, (prims,)):  # compiled with this tessellation
+        return
     try:
         t.draw_primitives(prims)
     except GLError as error:  # e.g. called between glBegin and glEnd
@@ -143,6 +145,8 @@ def _multiply(*matrices: np.ndarray) -> None:
     from glfixed.errors import GLError
 
     t = _tracker()
+    if t.lists.intercept(_multiply, matrices):
+        return
     try:
         t.check_outside_begin_end("glMultMatrix")
         for m in matrices:

@@ -25,6 +25,8 @@ def _draw(prims: list[shapes.Primitive]) -> None:
     from glfixed.gl._current import tracker
 
     t = tracker()
+    if t.lists.intercept(_draw, (prims,)):
+        return
     normal = t.current_normal
     texcoord = t.current_texcoord
     try:

@@ -34,31 +34,70 @@ def tracker() -> Tracker:
     return _current.tracker
 
 
+#: commands GL runs at once even while a display list compiles (GL 2.1 section 5.4)
+NOT_COMPILED = frozenset({
+    "glNewList", "glEndList", "glGenLists", "glDeleteLists", "glIsList", "glFinish", "glFlush",
+    "glReadPixels", "glPixelStorei", "glPixelStoref", "glGetError", "glGenTextures", "glDeleteTextures",
+    "glIsTexture", "glIsEnabled", "glGetString", "glEnableClientState", "glDisableClientState",
+    "glVertexPointer", "glNormalPointer", "glColorPointer", "glTexCoordPointer", "glVertexPointerf",
+    "glNormalPointerf", "glColorPointerf", "glTexCoordPointerf", "glDrawArrays", "glDrawElements",
+})
+
+
+def _compiled(name: str) -> bool:
+    return name not in NOT_COMPILED and not name.startswith(("glGet", "gluNew", "gluDelete"))
+
+
 def gl_command(fn: F) -> F:
-    """GL's rule: a command that fails records its error, changes nothing, returns None."""
+    """GL's rule: a command that fails records its error, changes nothing, returns None.
+
+    Between glNewList and glEndList the command is recorded into the list
+    (and, but for GL_COMPILE_AND_EXECUTE, not run now) unless GL runs it at once.
+    """
+    compiled = _compiled(fn.__name__)
 
     @functools.wraps(fn)
     def command(*args, **kwargs):
+        t = tracker()
+        if compiled and t.lists.compiling is not None and t.lists.intercept(command, args, kwargs):
+            return None
         try:
             return fn(*args, **kwargs)
         except GLError as error:
-            tracker().record_error(error)
+            t.record_error(error)
             return None
 
     return command  # type: ignore[return-value]
 
 
 def outside_begin_end(fn: F) -> F:
-    """A command GL forbids between glBegin and glEnd (GL_INVALID_OPERATION there)."""
+    """A command GL forbids between glBegin and glEnd (GL_INVALID_OPERATION there);
+    display lists record it as :func:`gl_command` says."""
+    compiled = _compiled(fn.__name__)
 
     @functools.wraps(fn)
     def command(*args, **kwargs):
         t = tracker()
+        if compiled and t.lists.compiling is not None and t.lists.intercept(command, args, kwargs):
+            return None
         try:
             t.check_outside_begin_end(fn.__name__)
             return fn(*args, **kwargs)
         except GLError as error:
             t.record_error(error)
             return None
+
+    return command  # type: ignore[return-value]
+
+
+def compilable(fn: F) -> F:
+    """A command that cannot fail (glVertex, glColor, gluSphere, ...) recorded into
+    the display list being compiled, like :func:`gl_command`'s."""
+
+    @functools.wraps(fn)
+    def command(*args, **kwargs):
+        if tracker().lists.intercept(command, args, kwargs):
+            return None
+        return fn(*args, **kwargs)
 
     return command  # type: ignore[return-value]

@@ -71,6 +71,8 @@ def _texcoordv(v) -> None:
 
 def _named(fn, name: str, doc: str):
     def command(*args):
+        if tracker().lists.intercept(command, args):
+            return None
         return fn(*args)
 
     command.__name__ = command.__qualname__ = name
@@ -100,23 +102,33 @@ globals().update(_exports)
 
 # the forms textbook code calls most, written out to skip a wrapper call
 def glVertex3f(x: float, y: float, z: float) -> None:
-    tracker().vertices.vertex(float(x), float(y), float(z), 1.0)
+    t = tracker()
+    if t.lists.compiling is None or not t.lists.intercept(glVertex3f, (x, y, z)):
+        t.vertices.vertex(float(x), float(y), float(z), 1.0)
 
 
 def glVertex2f(x: float, y: float) -> None:
-    tracker().vertices.vertex(float(x), float(y), 0.0, 1.0)
+    t = tracker()
+    if t.lists.compiling is None or not t.lists.intercept(glVertex2f, (x, y)):
+        t.vertices.vertex(float(x), float(y), 0.0, 1.0)
 
 
 def glNormal3f(x: float, y: float, z: float) -> None:
-    tracker().vertices.normal = (float(x), float(y), float(z))
+    t = tracker()
+    if t.lists.compiling is None or not t.lists.intercept(glNormal3f, (x, y, z)):
+        t.vertices.normal = (float(x), float(y), float(z))
 
 
 def glColor3f(r: float, g: float, b: float) -> None:
-    tracker().vertices.color = (float(r), float(g), float(b), 1.0)
+    t = tracker()
+    if t.lists.compiling is None or not t.lists.intercept(glColor3f, (r, g, b)):
+        t.vertices.color = (float(r), float(g), float(b), 1.0)
 
 
 def glTexCoord2f(s: float, t: float) -> None:
-    tracker().vertices.texcoord = (float(s), float(t), 0.0, 1.0)
+    tr = tracker()
+    if tr.lists.compiling is None or not tr.lists.intercept(glTexCoord2f, (s, t)):
+        tr.vertices.texcoord = (float(s), float(t), 0.0, 1.0)
 
 
 # -- client arrays -------------------------------------------------------------------

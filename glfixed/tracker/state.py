@@ -16,6 +16,7 @@ from glfixed.errors import GLError
 from glfixed.frame import TRIANGLES, Clear, Draw, LINES, RenderState
 from glfixed.tracker import defaults
 from glfixed.tracker.assembly import VERTICES_PER_PRIMITIVE, assemble
+from glfixed.tracker.display_lists import DisplayLists
 from glfixed.tracker.lighting import Lighting
 from glfixed.tracker.matrices import MatrixStacks
 from glfixed.tracker.textures import TextureTracker
@@ -76,6 +77,7 @@ class Tracker:
         self.lighting = Lighting(self.changed)
         self.textures = TextureTracker(self.changed)
         self.vertices = Vertices()
+        self.lists = DisplayLists()
         self.commands: list[Clear | Draw] = []
         self._open: list[Draw] = []  # the batch being merged, not yet in commands
         self._shape_cache: dict[tuple, tuple] = {}
@@ -246,7 +248,9 @@ class Tracker:
         if mode not in VERTICES_PER_PRIMITIVE:
             raise GLError(GL_INVALID_ENUM, f"not a primitive mode: {int(mode):#x}")
         position, normal, color, texcoord = self.vertices.gather(indices)
-        self._emit(mode, position, normal, color, texcoord)
+        # a display list keeps the array contents of compile time (GL 2.1 section 5.4)
+        if not self.lists.intercept(self._emit, (mode, position, normal, color, texcoord)):
+            self._emit(mode, position, normal, color, texcoord)
 
     @property
     def current_texcoord(self) -> tuple[float, float, float, float]:

@@ -1,0 +1,82 @@
+"""Display lists: glNewList, glEndList, glCallList(s), glGenLists, glDeleteLists, glIsList."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from glfixed.constants import GL_INVALID_ENUM, GL_UNSIGNED_BYTE, GL_UNSIGNED_INT, GL_UNSIGNED_SHORT, GL_INT, GL_BYTE, GL_SHORT
+from glfixed.errors import GLError
+from glfixed.gl._current import gl_command, outside_begin_end, tracker
+from glfixed.tracker.display_lists import GL_COMPILE, GL_COMPILE_AND_EXECUTE, MAX_LIST_NESTING
+
+__all__ = [
+    "GL_COMPILE", "GL_COMPILE_AND_EXECUTE", "glNewList", "glEndList", "glCallList", "glCallLists",
+    "glGenLists", "glDeleteLists", "glIsList", "glListBase",
+]
+
+_NAME_TYPES = {GL_BYTE: np.int8, GL_UNSIGNED_BYTE: np.uint8, GL_SHORT: np.int16,
+               GL_UNSIGNED_SHORT: np.uint16, GL_INT: np.int32, GL_UNSIGNED_INT: np.uint32}
+
+
+@outside_begin_end
+def glGenLists(range: int) -> int:  # noqa: A002 (GL's parameter name)
+    """The first of ``range`` new consecutive list names (0 when ``range`` is 0)."""
+    return tracker().lists.gen(int(range))
+
+
+@outside_begin_end
+def glDeleteLists(list: int, range: int) -> None:  # noqa: A002
+    tracker().lists.delete(int(list), int(range))
+
+
+@outside_begin_end
+def glIsList(list: int) -> bool:  # noqa: A002
+    return tracker().lists.is_list(int(list))
+
+
+@outside_begin_end
+def glNewList(list: int, mode: int) -> None:  # noqa: A002
+    """Start recording list ``list``: GL_COMPILE (record only) or GL_COMPILE_AND_EXECUTE."""
+    tracker().lists.begin(int(list), int(mode))
+
+
+@outside_begin_end
+def glEndList() -> None:
+    tracker().lists.end()
+
+
+@gl_command
+def glListBase(base: int) -> None:
+    tracker().lists.base = int(base)
+
+
+def _run(name: int) -> None:
+    lists = tracker().lists
+    if lists.depth >= MAX_LIST_NESTING:
+        return  # GL ignores calls nested deeper than GL_MAX_LIST_NESTING
+    lists.depth += 1
+    try:
+        for command, args, kwargs in lists.calls(name):
+            command(*args, **kwargs)
+    finally:
+        lists.depth -= 1
+
+
+@gl_command
+def glCallList(list: int) -> None:  # noqa: A002
+    """Run the commands of list ``list``, each with the state current now."""
+    _run(int(list))
+
+
+@gl_command
+def glCallLists(n: int, type: int, lists) -> None:  # noqa: A002
+    """Run ``n`` lists whose names (plus glListBase) are in ``lists`` of ``type``."""
+    if type not in _NAME_TYPES:
+        raise GLError(GL_INVALID_ENUM, f"glCallLists: type {int(type):#x}")
+    if isinstance(lists, (bytes, bytearray)):
+        names = np.frombuffer(bytes(lists), dtype=_NAME_TYPES[type])
+    else:
+        names = np.asarray(lists).reshape(-1).astype(_NAME_TYPES[type])
+    base = tracker().lists.base
+    for name in names[: int(n)]:
+        _run(base + int(name))

@@ -1,0 +1,86 @@
+"""Display lists: names, and the recorded calls each holds (GL 2.1 section 5.4).
+
+A list holds opaque calls ``(command, args, kwargs)`` that the GL layer
+recorded between glNewList and glEndList; glCallList runs them again, so every
+command takes the state current at the call, as GL's lists do.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+from glfixed.constants import GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE
+from glfixed.errors import GLError
+
+GL_COMPILE = 0x1300
+GL_COMPILE_AND_EXECUTE = 0x1301
+#: GL_MAX_LIST_NESTING: glCallList deeper than this is ignored (GL's minimum, Mesa's value)
+MAX_LIST_NESTING = 64
+
+Call = tuple[Callable, tuple, dict]
+
+
+class DisplayLists:
+    """All display lists of a context, and the one being compiled."""
+
+    def __init__(self) -> None:
+        self.lists: dict[int, list[Call]] = {}
+        self._reserved: set[int] = set()  # glGenLists names not yet filled
+        self.compiling: int | None = None  # the name glNewList opened
+        self.execute = False  # GL_COMPILE_AND_EXECUTE
+        self._buffer: list[Call] = []
+        self.depth = 0  # glCallList nesting while replaying
+        self.base = 0  # glListBase
+
+    def gen(self, count: int) -> int:
+        """glGenLists: the first of ``count`` consecutive unused names (0 if none)."""
+        if count < 0:
+            raise GLError(GL_INVALID_VALUE, "glGenLists: negative range")
+        if count == 0:
+            return 0
+        used = self.lists.keys() | self._reserved
+        first = 1
+        while any(first + i in used for i in range(count)):
+            first += 1
+        self._reserved.update(range(first, first + count))
+        return first
+
+    def delete(self, first: int, count: int) -> None:
+        if count < 0:
+            raise GLError(GL_INVALID_VALUE, "glDeleteLists: negative range")
+        for name in range(first, first + count):
+            self.lists.pop(name, None)
+            self._reserved.discard(name)
+
+    def is_list(self, name: int) -> bool:
+        return name in self.lists
+
+    def begin(self, name: int, mode: int) -> None:
+        if name == 0:
+            raise GLError(GL_INVALID_VALUE, "glNewList: list 0 does not exist")
+        if mode not in (GL_COMPILE, GL_COMPILE_AND_EXECUTE):
+            raise GLError(GL_INVALID_ENUM, f"glNewList: mode {int(mode):#x}")
+        if self.compiling is not None:
+            raise GLError(GL_INVALID_OPERATION, "glNewList inside glNewList/glEndList")
+        self.compiling, self.execute, self._buffer = int(name), mode == GL_COMPILE_AND_EXECUTE, []
+
+    def end(self) -> None:
+        if self.compiling is None:
+            raise GLError(GL_INVALID_OPERATION, "glEndList without glNewList")
+        self.lists[self.compiling] = self._buffer
+        self._reserved.discard(self.compiling)
+        self.compiling, self._buffer = None, []
+
+    def intercept(self, command: Callable, args: tuple, kwargs: dict | None = None) -> bool:
+        """Record a call made while a list compiles; True when it must not run now.
+
+        Calls made by a list being replayed are not recorded again.
+        """
+        if self.compiling is None or self.depth:
+            return False
+        self._buffer.append((command, args, kwargs or {}))
+        return not self.execute
+
+    def calls(self, name: int) -> list[Call]:
+        """The calls of list ``name`` (none for an unknown name, as GL ignores it)."""
+        return self.lists.get(int(name), [])
