@@ -7,10 +7,10 @@ import numpy as np
 from glfixed.constants import GL_INVALID_ENUM, GL_UNSIGNED_BYTE, GL_UNSIGNED_INT, GL_UNSIGNED_SHORT, GL_INT, GL_BYTE, GL_SHORT
 from glfixed.errors import GLError
 from glfixed.gl._current import gl_command, outside_begin_end, tracker
-from glfixed.tracker.display_lists import GL_COMPILE, GL_COMPILE_AND_EXECUTE, MAX_LIST_NESTING
+from glfixed.tracker.display_lists import MAX_LIST_NESTING
 
 __all__ = [
-    "GL_COMPILE", "GL_COMPILE_AND_EXECUTE", "glNewList", "glEndList", "glCallList", "glCallLists",
+    "glNewList", "glEndList", "glCallList", "glCallLists",
     "glGenLists", "glDeleteLists", "glIsList", "glListBase",
 ]
 

@@ -95,6 +95,19 @@ def glHint(target: int, mode: int) -> None:
     tracker().check_outside_begin_end("glHint")
 
 
+@outside_begin_end
+def glPushAttrib(mask: int) -> None:
+    """Save the attribute groups in ``mask`` (GL_LIGHTING_BIT, GL_ENABLE_BIT, ...)."""
+    t = tracker()
+    t.attributes.push(t, int(mask))
+
+
+@outside_begin_end
+def glPopAttrib() -> None:
+    t = tracker()
+    t.attributes.pop(t)
+
+
 # -- queries ------------------------------------------------------------------
 @outside_begin_end
 def glGetFloatv(pname: int):

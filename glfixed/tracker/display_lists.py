@@ -9,11 +9,8 @@ from __future__ import annotations
 
 from collections.abc import Callable
 
-from glfixed.constants import GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE
+from glfixed.constants import GL_COMPILE, GL_COMPILE_AND_EXECUTE, GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE
 from glfixed.errors import GLError
-
-GL_COMPILE = 0x1300
-GL_COMPILE_AND_EXECUTE = 0x1301
 #: GL_MAX_LIST_NESTING: glCallList deeper than this is ignored (GL's minimum, Mesa's value)
 MAX_LIST_NESTING = 64
 

@@ -16,6 +16,7 @@ from glfixed.errors import GLError
 from glfixed.frame import TRIANGLES, Clear, Draw, LINES, RenderState
 from glfixed.tracker import defaults
 from glfixed.tracker.assembly import VERTICES_PER_PRIMITIVE, assemble
+from glfixed.tracker.attributes import MAX_ATTRIB_STACK_DEPTH, AttribStack
 from glfixed.tracker.display_lists import DisplayLists
 from glfixed.tracker.lighting import Lighting
 from glfixed.tracker.matrices import MatrixStacks
@@ -78,6 +79,7 @@ class Tracker:
         self.textures = TextureTracker(self.changed)
         self.vertices = Vertices()
         self.lists = DisplayLists()
+        self.attributes = AttribStack()
         self.commands: list[Clear | Draw] = []
         self._open: list[Draw] = []  # the batch being merged, not yet in commands
         self._shape_cache: dict[tuple, tuple] = {}
@@ -475,6 +477,8 @@ class Tracker:
             GL_CURRENT_NORMAL: self.vertices.normal,
             GL_CURRENT_TEXTURE_COORDS: self.vertices.texcoord,
             GL_MAX_VIEWPORT_DIMS: defaults.MAX_VIEWPORT_DIMS,
+            GL_ATTRIB_STACK_DEPTH: len(self.attributes.entries),
+            GL_MAX_ATTRIB_STACK_DEPTH: MAX_ATTRIB_STACK_DEPTH,
         }
         if pname in simple:
             value = simple[pname]

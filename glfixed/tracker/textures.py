@@ -508,6 +508,13 @@ class TextureTracker:
         self._env_serial += 1
         self._changed()
 
+    def restore_attributes(self, bindings: dict, env: dict, texgen: dict) -> None:
+        """glPopAttrib(GL_TEXTURE_BIT): bindings (of names that still exist), env and texgen."""
+        self.bindings = {t: (name if name == 0 or name in self.objects else 0) for t, name in bindings.items()}
+        self.env, self.texgen = env, texgen
+        self._env_serial += 1
+        self._changed()
+
     def get_tex_env(self, target, pname):
         if _enum(target) != GL_TEXTURE_ENV:
             raise GLError(GL_INVALID_ENUM, "glGetTexEnv: target must be GL_TEXTURE_ENV")
