@@ -54,7 +54,8 @@ def _colorv(v) -> None:
 
 
 def _color_ub(r, g, b, a=255) -> None:
-    _vertices().color = (r / 255.0, g / 255.0, b / 255.0, a / 255.0)
+    # a GLubyte keeps the low 8 bits, as C and PyOpenGL's ctypes pass it (280 -> 24)
+    _vertices().color = ((int(r) & 255) / 255.0, (int(g) & 255) / 255.0, (int(b) & 255) / 255.0, (int(a) & 255) / 255.0)
 
 
 def _color_ubv(v) -> None:
