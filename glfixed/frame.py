@@ -167,6 +167,16 @@ class RenderState:
     blend_dst: int
     point_size: float
     line_width: float
+    # fog (GL 2.1 section 3.10) and the alpha test (4.1.4)
+    fog: bool
+    fog_mode: int  # GL_LINEAR, GL_EXP or GL_EXP2
+    fog_density: float
+    fog_start: float
+    fog_end: float
+    fog_color: Color
+    alpha_test: bool
+    alpha_func: int  # a comparison, GL_NEVER .. GL_ALWAYS
+    alpha_ref: float  # clamped to [0, 1]
     # texturing (None: texturing off or the bound texture is incomplete)
     texture: TextureState | None = None
     texgen: tuple[TexGenState, ...] = ()

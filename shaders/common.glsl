@@ -21,6 +21,17 @@
 #define WRAP_HW 0                 // the sampler does it
 #define WRAP_MIRROR 1             // GL_MIRRORED_REPEAT folded in the shader
 #define WRAP_CLAMP 2              // GL 1.x GL_CLAMP: clamp to [0,1], border sampler
+#define FOG_LINEAR 9729           // GL_LINEAR
+#define FOG_EXP 2048              // GL_EXP
+#define FOG_EXP2 2049             // GL_EXP2
+#define CMP_NEVER 512             // GL_NEVER .. GL_ALWAYS (alpha test functions)
+#define CMP_LESS 513
+#define CMP_EQUAL 514
+#define CMP_LEQUAL 515
+#define CMP_GREATER 516
+#define CMP_NOTEQUAL 517
+#define CMP_GEQUAL 518
+#define CMP_ALWAYS 519
 
 // Defaults so that a source compiles even if a define is missing.
 #ifndef LIGHTING
@@ -40,6 +51,12 @@
 #endif
 #ifndef BUMP
 #define BUMP 0
+#endif
+#ifndef FOG
+#define FOG 0                     // else the fog mode
+#endif
+#ifndef ALPHA_FUNC
+#define ALPHA_FUNC 0              // else the alpha test's comparison
 #endif
 
 struct Material {
@@ -67,10 +84,12 @@ layout(std140) uniform FixedState {
     Material materials[2];  // [0] front, [1] back
     vec4 scene_ambient;     // a_cs
     vec4 env_color;         // GL_TEXTURE_ENV_COLOR
-    vec4 misc;              // x: bump scale
+    vec4 misc;              // x: bump scale, y: alpha test reference in 8-bit steps (0..255)
     vec4 texgen_object[4];  // S, T, R, Q object planes
     vec4 texgen_eye[4];     // S, T, R, Q eye planes
     Light lights[8];        // the enabled lights, packed in index order
+    vec4 fog_params;        // x: -1/(end-start), y: end/(end-start), z: density/ln 2, w: density/sqrt(ln 2)
+    vec4 fog_color;         // C_f, clamped to [0, 1]
 };
 
 // x^e with GL's conventions: x^0 = 1 (even for x = 0), 0 for x <= 0 otherwise.

@@ -10,6 +10,11 @@
 //                              the equation per fragment (Phong shading)
 //   !LIGHTING                  the vertex colour (clamped), smooth or flat
 //
+// Fog (FOG = the fog mode): the vertex stage writes the fog coordinate |z_eye| (Mesa's
+// default eye-plane-absolute distance), it is interpolated, and the fragment stage
+// evaluates the factor per fragment (as Mesa does) after the colour sum, on rgb only.
+// The alpha test (ALPHA_FUNC = the comparison) then discards in 8-bit steps.
+//
 // Per-fragment normals: the vertex stage applies GL's rule (inverse-transpose,
 // RESCALE folded into the matrix, NORMALIZE if enabled, else as is); the
 // fragment stage interpolates the direction and the length separately and uses
@@ -81,6 +86,9 @@ SHADE out vec4 v_back_secondary;
 #if HAS_TEXCOORD
 out vec4 v_texcoord;
 #endif
+#if FOG
+out float v_fog_coord;
+#endif
 
 void main() {
     vec4 eye = u_modelview * in_position;
@@ -112,6 +120,10 @@ void main() {
 #if HAS_TEXCOORD
     v_texcoord = texture_coords(in_texcoord, in_position, eye, n, u_texture_matrix);
 #endif
+#if FOG
+    // the fog coordinate: eye-plane distance |z_e|, Mesa's default (no w divide)
+    v_fog_coord = abs(eye.z);
+#endif
 }
 
 #endif  // VERTEX_SHADER
@@ -134,8 +146,53 @@ SHADE in vec4 v_back_secondary;
 #if HAS_TEXCOORD
 in vec4 v_texcoord;
 #endif
+#if FOG
+in float v_fog_coord;
+#endif
 
 out vec4 f_color;
+
+#if FOG
+// GL 2.1 section 3.10: the fog factor of the interpolated coordinate, per fragment
+// (as Mesa does), in the forms of Mesa's precomputed parameters
+float fog_factor(float c) {
+#if FOG == FOG_LINEAR
+    float f = c * fog_params.x + fog_params.y;
+#elif FOG == FOG_EXP
+    float f = exp2(-(c * fog_params.z));
+#else
+    float d = c * fog_params.w;
+    float f = exp2(-(d * d));
+#endif
+    return clamp(f, 0.0, 1.0);
+}
+#endif
+
+#if ALPHA_FUNC
+// GL 2.1 section 4.1.4: alpha and reference compared as 8-bit fixed-point values;
+// halves round to even, as llvmpipe converts (GL leaves the direction of ties open)
+bool alpha_passes(float alpha) {
+    float a = roundEven(clamp(alpha, 0.0, 1.0) * 255.0);
+    float r = misc.y;
+#if ALPHA_FUNC == CMP_NEVER
+    return false;
+#elif ALPHA_FUNC == CMP_LESS
+    return a < r;
+#elif ALPHA_FUNC == CMP_EQUAL
+    return a == r;
+#elif ALPHA_FUNC == CMP_LEQUAL
+    return a <= r;
+#elif ALPHA_FUNC == CMP_GREATER
+    return a > r;
+#elif ALPHA_FUNC == CMP_NOTEQUAL
+    return a != r;
+#elif ALPHA_FUNC == CMP_GEQUAL
+    return a >= r;
+#else
+    return true;
+#endif
+}
+#endif
 
 void main() {
     vec4 primary;
@@ -168,7 +225,17 @@ void main() {
     color = texture_env(primary, sample_texture(v_texcoord));
 #endif
     // colour sum: the separate specular colour is added after texturing
-    f_color = vec4(min(color.rgb + secondary.rgb, 1.0), color.a);
+    vec3 rgb = min(color.rgb + secondary.rgb, 1.0);
+#if FOG
+    // then fog, rgb only: C = f C_r + (1 - f) C_f
+    rgb = mix(fog_color.rgb, rgb, fog_factor(v_fog_coord));
+#endif
+#if ALPHA_FUNC
+    if (!alpha_passes(color.a)) {
+        discard;
+    }
+#endif
+    f_color = vec4(rgb, color.a);
 }
 
 #endif  // FRAGMENT_SHADER

@@ -1092,3 +1092,53 @@ def lines_wide(shading):
     for k in range(10):
         _vertex(-0.9 + 0.2 * k, 0.7 * math.sin(k * 0.9))
     glEnd()
+
+
+# -- fog (GL 2.1 section 3.10) --------------------------------------------------------
+
+
+def fog(mode: int, color=(0.55, 0.6, 0.7, 1.0), **params) -> None:
+    glEnable(GL_FOG)
+    glFogi(GL_FOG_MODE, mode)
+    glFogfv(GL_FOG_COLOR, color)
+    names = {"start": GL_FOG_START, "end": GL_FOG_END, "density": GL_FOG_DENSITY}
+    for name, value in params.items():
+        glFogf(names[name], value)
+
+
+@scene("fog_linear_sphere", "GL_LINEAR fog from |z_eye| = 3.2 to 5 on a lit sphere with specular")
+def fog_linear_sphere(shading):
+    view(shading)
+    lit()
+    light(0, position=(0.4, 0.6, 1.0, 0.0), specular=(1.0, 1.0, 1.0, 1.0))
+    material(diffuse=(0.9, 0.4, 0.2, 1.0), specular=(0.6, 0.6, 0.6, 1.0), shininess=30.0)
+    fog(GL_LINEAR, start=3.2, end=5.0)
+    place()
+    sphere()
+
+
+@scene("fog_exp_textured", "GL_EXP fog (density 0.3) on a lit, textured plane seen in perspective")
+def fog_exp_textured(shading):
+    perspective_view(shading)
+    lit()
+    light(0, position=(0.6, 0.6, 1.0, 0.0))
+    fog(GL_EXP, density=0.3)
+    _checker_texture()
+    place()
+    glRotatef(-60.0, 1.0, 0.0, 0.0)
+    _textured_grid()
+
+
+@scene("fog_exp2_colors", "GL_EXP2 fog (density 0.35) on colour-material vertex colours, two spheres at two depths")
+def fog_exp2_colors(shading):
+    view(shading)
+    lit()
+    glEnable(GL_COLOR_MATERIAL)
+    fog(GL_EXP2, color=(0.9, 0.9, 0.95, 1.0), density=0.35)
+    place()
+    glPushMatrix()
+    glTranslatef(-0.5, 0.0, 0.6)
+    colored_sphere(0.55)
+    glPopMatrix()
+    glTranslatef(0.5, 0.0, -1.5)
+    colored_sphere(0.55)

@@ -41,7 +41,9 @@ _ROW_MISC = _ROW_ENV_COLOR + 1
 _ROW_TEXGEN_OBJECT = _ROW_MISC + 1
 _ROW_TEXGEN_EYE = _ROW_TEXGEN_OBJECT + 4
 _ROW_LIGHTS = _ROW_TEXGEN_EYE + 4
-BLOCK_ROWS = _ROW_LIGHTS + MAX_LIGHTS * _LIGHT_ROWS
+_ROW_FOG_PARAMS = _ROW_LIGHTS + MAX_LIGHTS * _LIGHT_ROWS
+_ROW_FOG_COLOR = _ROW_FOG_PARAMS + 1
+BLOCK_ROWS = _ROW_FOG_COLOR + 1
 BLOCK_SIZE = BLOCK_ROWS * 16
 
 # wrap handling: (shader emulation code, sampler wrap) -- codes as in common.glsl
@@ -156,6 +158,10 @@ def program_defines(state: RenderState) -> dict[str, Any]:
                 sphere |= gen.mode == gl.GL_SPHERE_MAP
     if lighting or sphere:
         d["NORMALIZE"] = state.normalize
+    if state.fog:
+        d["FOG"] = state.fog_mode
+    if state.alpha_test and state.alpha_func != gl.GL_ALWAYS:
+        d["ALPHA_FUNC"] = state.alpha_func
     return d
 
 
@@ -199,6 +205,9 @@ def pack_state(state: RenderState) -> bytes:
     if state.texture is not None:
         rows[_ROW_ENV_COLOR] = state.texture.env_color
     rows[_ROW_MISC, 0] = state.bump_scale
+    rows[_ROW_MISC, 1] = alpha_ref_fixed(state.alpha_ref)
+    rows[_ROW_FOG_PARAMS] = fog_params(state)
+    rows[_ROW_FOG_COLOR] = np.clip(_rgba(state.fog_color), 0.0, 1.0)
     for c, gen in enumerate(state.texgen[:4]):
         rows[_ROW_TEXGEN_OBJECT + c] = gen.object_plane
         rows[_ROW_TEXGEN_EYE + c] = gen.eye_plane
@@ -222,6 +231,22 @@ def pack_state(state: RenderState) -> bytes:
             rows[r + 8 + f] = _rgba(m.diffuse) * _rgba(light.diffuse)
             rows[r + 10 + f] = _rgba(m.specular) * _rgba(light.specular)
     return rows.astype(np.float32).tobytes()
+
+
+def fog_params(state: RenderState) -> tuple[float, float, float, float]:
+    """(-1/(end-start), end/(end-start), density/ln 2, density/sqrt(ln 2)), the forms
+    Mesa precomputes: linear f = c x + y, exp f = 2^-(c z), exp2 f = 2^-((c w)^2).
+    start = end (undefined in GL) gives Mesa's f = 0 (all fog)."""
+    n = state.fog_end - state.fog_start
+    scale = 0.0 if n == 0.0 else -1.0 / n
+    return (scale, -state.fog_end * scale, state.fog_density / math.log(2.0),
+            state.fog_density / math.sqrt(math.log(2.0)))
+
+
+def alpha_ref_fixed(ref: float) -> float:
+    """The alpha test's reference as the 8-bit value it is compared as (GL 2.1 section 4.1.4):
+    ref * 255 in float32, halves to even, as llvmpipe converts it."""
+    return float(np.rint(np.float32(min(max(ref, 0.0), 1.0)) * np.float32(255.0)))
 
 
 def normal_matrix(modelview: np.ndarray, rescale: bool, normalize: bool) -> np.ndarray:

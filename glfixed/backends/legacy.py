@@ -270,6 +270,14 @@ class LegacyBackend:
         GL.glBlendFunc(state.blend_src, state.blend_dst)
         GL.glPointSize(state.point_size)
         GL.glLineWidth(state.line_width)
+        GL.glFogi(GL.GL_FOG_MODE, state.fog_mode)
+        GL.glFogf(GL.GL_FOG_DENSITY, state.fog_density)
+        GL.glFogf(GL.GL_FOG_START, state.fog_start)
+        GL.glFogf(GL.GL_FOG_END, state.fog_end)
+        GL.glFogfv(GL.GL_FOG_COLOR, state.fog_color)
+        _enable(GL, GL.GL_FOG, state.fog)
+        GL.glAlphaFunc(state.alpha_func, state.alpha_ref)
+        _enable(GL, GL.GL_ALPHA_TEST, state.alpha_test)
 
     def _texture(self, tex: TextureState | None) -> None:
         GL = self.GL

@@ -47,6 +47,12 @@ def glDepthFunc(func: int) -> None:
 
 
 @gl_command
+def glAlphaFunc(func: int, ref: float) -> None:
+    """The alpha test's comparison and reference value (clamped to [0, 1])."""
+    tracker().set_alpha_func(func, ref)
+
+
+@gl_command
 def glDepthMask(flag: bool) -> None:
     tracker().set_raster(GL_DEPTH_WRITEMASK, bool(flag))
 
@@ -125,7 +131,7 @@ glGetDoublev = glGetFloatv
 def glGetIntegerv(pname: int):
     values = np.array(tracker().get(pname), dtype=np.float64)
     ints = np.round(values).astype(np.int64)
-    if pname in (GL_COLOR_CLEAR_VALUE, GL_CURRENT_COLOR, GL_LIGHT_MODEL_AMBIENT):
+    if pname in (GL_COLOR_CLEAR_VALUE, GL_CURRENT_COLOR, GL_LIGHT_MODEL_AMBIENT, GL_FOG_COLOR, GL_ALPHA_TEST_REF):
         # colours map to the full integer range (GL 2.1 section 6.1.2)
         ints = np.round(values * (2**31 - 1)).astype(np.int64)
     return ints if ints.size > 1 else int(ints[0])

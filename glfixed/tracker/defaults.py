@@ -108,6 +108,8 @@ CAPABILITIES: dict[int, bool] = {
     GL_TEXTURE_GEN_R: False,
     GL_TEXTURE_GEN_Q: False,
     GL_BUMP_MAP_GLFIXED: False,
+    GL_FOG: False,
+    GL_ALPHA_TEST: False,
     # accepted and recorded, no effect on rendering in glfixed (documented)
     GL_DITHER: True,
     GL_POINT_SMOOTH: False,
@@ -116,8 +118,6 @@ CAPABILITIES: dict[int, bool] = {
     GL_LINE_STIPPLE: False,
     GL_POLYGON_STIPPLE: False,
     GL_POLYGON_OFFSET_FILL: False,
-    GL_ALPHA_TEST: False,
-    GL_FOG: False,
     GL_SCISSOR_TEST: False,
     GL_STENCIL_TEST: False,
     GL_MULTISAMPLE: True,
@@ -128,7 +128,7 @@ CAPABILITIES: dict[int, bool] = {
 INERT_CAPABILITIES = frozenset(
     {
         GL_DITHER, GL_POINT_SMOOTH, GL_LINE_SMOOTH, GL_POLYGON_SMOOTH, GL_LINE_STIPPLE,
-        GL_POLYGON_STIPPLE, GL_POLYGON_OFFSET_FILL, GL_ALPHA_TEST, GL_FOG, GL_SCISSOR_TEST,
+        GL_POLYGON_STIPPLE, GL_POLYGON_OFFSET_FILL, GL_SCISSOR_TEST,
         GL_STENCIL_TEST, GL_MULTISAMPLE, GL_AUTO_NORMAL,
     }
 )
@@ -157,6 +157,26 @@ RASTER_DEFAULTS = {
     GL_PACK_SKIP_ROWS: 0,
     GL_PACK_SKIP_PIXELS: 0,
 }
+
+#: fog (GL 2.1 section 3.10, table 6.16); GL_FOG_INDEX is kept but has no effect in RGBA mode
+FOG_DEFAULTS: dict[int, object] = {
+    GL_FOG_MODE: GL_EXP,
+    GL_FOG_DENSITY: 1.0,
+    GL_FOG_START: 0.0,
+    GL_FOG_END: 1.0,
+    GL_FOG_INDEX: 0.0,
+    GL_FOG_COLOR: (0.0, 0.0, 0.0, 0.0),
+}
+FOG_MODES = (GL_LINEAR, GL_EXP, GL_EXP2)
+#: number of values each glFog parameter takes
+FOG_PARAM_SIZE = {k: len(v) if isinstance(v, tuple) else 1 for k, v in FOG_DEFAULTS.items()}
+
+#: the alpha test (GL 2.1 section 4.1.4, table 6.17); the reference is clamped to [0, 1]
+ALPHA_TEST_DEFAULTS: dict[int, object] = {
+    GL_ALPHA_TEST_FUNC: GL_ALWAYS,
+    GL_ALPHA_TEST_REF: 0.0,
+}
+ALPHA_FUNCS = DEPTH_FUNCS
 
 CURRENT_DEFAULTS = {
     GL_CURRENT_COLOR: (1.0, 1.0, 1.0, 1.0),

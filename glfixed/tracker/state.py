@@ -37,6 +37,8 @@ class Tracker:
         self.raster = dict(defaults.RASTER_DEFAULTS)
         self.raster[GL_VIEWPORT] = (0, 0, int(width), int(height))
         self.raster[GL_POLYGON_MODE] = (GL_FILL, GL_FILL)
+        self.raster.update(defaults.FOG_DEFAULTS)
+        self.raster.update(defaults.ALPHA_TEST_DEFAULTS)
         self.pixel_store = {k: self.raster[k] for k in (
             GL_PACK_ALIGNMENT, GL_UNPACK_ALIGNMENT, GL_PACK_ROW_LENGTH, GL_UNPACK_ROW_LENGTH,
             GL_UNPACK_SKIP_ROWS, GL_UNPACK_SKIP_PIXELS, GL_PACK_SKIP_ROWS, GL_PACK_SKIP_PIXELS)}
@@ -144,6 +146,39 @@ class Tracker:
         front = mode if face in (GL_FRONT, GL_FRONT_AND_BACK) else front
         back = mode if face in (GL_BACK, GL_FRONT_AND_BACK) else back
         self.raster[GL_POLYGON_MODE] = (front, back)
+
+    def set_fog(self, pname: int, values) -> None:
+        """glFog*: ``values`` are floats (colour integers already mapped to [-1, 1]);
+        a scalar-only pname given several values takes the first, as glFogfv does."""
+        self.check_outside_begin_end("glFog")
+        if pname not in defaults.FOG_PARAM_SIZE:
+            raise GLError(GL_INVALID_ENUM, f"glFog: unknown parameter {int(pname):#x}")
+        values = tuple(float(v) for v in np.asarray(values, dtype=np.float64).reshape(-1))
+        size = defaults.FOG_PARAM_SIZE[pname]
+        if len(values) < size:
+            raise GLError(GL_INVALID_VALUE, f"glFog: {int(pname):#x} takes {size} values")
+        if pname == GL_FOG_MODE:
+            mode = int(values[0])
+            if mode != values[0] or mode not in defaults.FOG_MODES:
+                raise GLError(GL_INVALID_ENUM, f"glFog(GL_FOG_MODE): {values[0]} is not a fog mode")
+            value: object = mode
+        elif pname == GL_FOG_COLOR:
+            value = values[:4]
+        else:
+            if pname == GL_FOG_DENSITY and values[0] < 0.0:
+                raise GLError(GL_INVALID_VALUE, f"glFog(GL_FOG_DENSITY, {values[0]}): must be >= 0")
+            value = values[0]
+        self.raster[pname] = value
+        self.changed()
+
+    def set_alpha_func(self, func: int, ref: float) -> None:
+        self.check_outside_begin_end("glAlphaFunc")
+        if func not in defaults.ALPHA_FUNCS:
+            raise GLError(GL_INVALID_ENUM, f"glAlphaFunc: {int(func):#x} is not a comparison function")
+        self.raster[GL_ALPHA_TEST_FUNC] = int(func)
+        # ref is a GLclampf: a 32-bit float, clamped (it decides 8-bit ties such as 0.3 * 255)
+        self.raster[GL_ALPHA_TEST_REF] = float(np.float32(min(max(float(ref), 0.0), 1.0)))
+        self.changed()
 
     # -- current attributes -------------------------------------------------------------
     def set_color(self, r: float, g: float, b: float, a: float = 1.0) -> None:
@@ -417,6 +452,15 @@ class Tracker:
             blend_dst=raster[GL_BLEND_DST],
             point_size=raster[GL_POINT_SIZE],
             line_width=raster[GL_LINE_WIDTH],
+            fog=caps[GL_FOG],
+            fog_mode=raster[GL_FOG_MODE],
+            fog_density=raster[GL_FOG_DENSITY],
+            fog_start=raster[GL_FOG_START],
+            fog_end=raster[GL_FOG_END],
+            fog_color=raster[GL_FOG_COLOR],
+            alpha_test=caps[GL_ALPHA_TEST],
+            alpha_func=raster[GL_ALPHA_TEST_FUNC],
+            alpha_ref=raster[GL_ALPHA_TEST_REF],
             **fields,
         )
         return self.overrides.apply(state)

@@ -1,5 +1,11 @@
 """One draw through the pipeline: vertex stage, primitive assembly, clipping,
-rasterization, depth test, shading (deferred when blending is off), blending.
+rasterization, alpha test, depth test, shading (deferred when blending is off), blending.
+
+Fog (GL 2.1 section 3.10) is part of shading: the fog coordinate |z_eye| is
+interpolated and the factor evaluated per fragment, after the colour sum.  The
+alpha test (section 4.1.4) comes before the depth test, so with it enabled every
+fragment is shaded first and those that fail are dropped before depth testing:
+they write neither depth nor colour.
 
 Deferred shading: fragments are ordered by (pixel, primitive); the depth test
 runs in "layers" (the k-th fragment of every pixel at once, so each layer
@@ -24,6 +30,7 @@ from glfixed.constants import (
 from glfixed.frame import LINES, POINTS, TRIANGLES, Draw
 
 from . import bump, raster
+from .fog_alpha import alpha_test_passes, apply_fog
 from .framebuffer import Framebuffer, blend, depth_passes, quantize
 from .lighting import light, normalize
 from .texturing import PreparedTexture, environment, lod, sample, texgen
@@ -99,6 +106,9 @@ def _vertex_stage(draw: Draw, per_fragment: bool, two_side_lit: bool) -> tuple[_
             tc = texgen(st.texgen, tc, obj, eye4, nrm)
         tc = tc @ np.asarray(draw.texture_matrix, np.float64).T
         lay.add("tex", tc)
+    if st.fog:
+        # the eye-plane distance (Mesa's default fog coordinate), from z_eye as it stands
+        lay.add("fog", np.abs(eye4[:, 2:3]))
     return lay, lay.stack()
 
 
@@ -185,8 +195,18 @@ class DrawRenderer:
             return
         z = np.einsum("fk,fk->f", lam, win[prim, :, 2]).astype(np.float32)
         pix = fy * fb.width + fx
+        ctx = _Frags(self, draw, lay, prims, inv_w, front, gx, gy)
+        shaded = None
+        if st.alpha_test:
+            shaded = ctx.shade(prim, lam, pix)
+            keep = alpha_test_passes(st.alpha_func, st.alpha_ref, shaded[:, 3])
+            prim, pix, lam, z, shaded = prim[keep], pix[keep], lam[keep], z[keep], shaded[keep]
+            if len(prim) == 0:
+                return
         order = np.argsort(pix * len(prims) + prim, kind="stable")
         prim, pix, lam, z = prim[order], pix[order], lam[order], z[order]
+        if shaded is not None:
+            shaded = shaded[order]
         first = np.ones(len(pix), bool)
         first[1:] = pix[1:] != pix[:-1]
         starts = np.nonzero(first)[0]
@@ -205,7 +225,9 @@ class DrawRenderer:
                 if st.depth_mask:
                     depth[p[ok]] = z[ids][ok]
 
-        ctx = _Frags(self, draw, lay, prims, inv_w, front, gx, gy)
+        def shade(ids: np.ndarray) -> np.ndarray:
+            return shaded[ids] if shaded is not None else ctx.shade(prim[ids], lam[ids], pix[ids])
+
         color = fb.color.reshape(-1, 4)
         if not st.blend:
             # the last passing fragment at each pixel (fragments are in primitive order)
@@ -215,14 +237,14 @@ class DrawRenderer:
             last = np.ones(len(cand), bool)
             last[:-1] = pix[cand][1:] != pix[cand][:-1]
             win_ids = cand[last]
-            rgba = ctx.shade(prim[win_ids], lam[win_ids], pix[win_ids])
+            rgba = shade(win_ids)
             color[pix[win_ids]] = quantize(rgba)
             return
         ids_all = np.nonzero(passed)[0]
         if len(ids_all) == 0:
             return
         rgba_all = np.empty((len(pix), 4))
-        rgba_all[ids_all] = ctx.shade(prim[ids_all], lam[ids_all], pix[ids_all])
+        rgba_all[ids_all] = shade(ids_all)
         for r in range(len(bounds) - 1):
             ids = by_rank[bounds[r] : bounds[r + 1]]
             ids = ids[passed[ids]]
@@ -276,7 +298,10 @@ class _Frags:
             primary = self._texture(prim, lam, pix, corner, primary)
         rgba = primary.copy()
         rgba[:, :3] += secondary
-        return np.clip(rgba, 0.0, 1.0)
+        rgba = np.clip(rgba, 0.0, 1.0)
+        if st.fog:
+            rgba = apply_fog(st, interp("fog")[:, 0], rgba)
+        return rgba
 
     def _texcoords(self, lam, corner) -> tuple[np.ndarray, np.ndarray]:
         tc = corner[:, :, self.lay.slots["tex"]]
