@@ -13,10 +13,10 @@ Three faces over one state tracker:
 from glfixed.context import BACKENDS, Context, create_context
 from glfixed.errors import ContextError, GLError
 from glfixed.renderer import Renderer
-from glfixed.scene import Camera, Light, Material, Mesh, Scene
+from glfixed.scene import Camera, Light, Material, Mesh, Scene, Texture
 
 __all__ = [
     "BACKENDS", "Camera", "Context", "ContextError", "GLError", "Light", "Material", "Mesh",
-    "Renderer", "Scene", "create_context",
+    "Renderer", "Scene", "Texture", "create_context",
 ]
 __version__ = "0.1.0"

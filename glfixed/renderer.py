@@ -9,7 +9,7 @@ import numpy as np
 from glfixed.constants import *  # noqa: F403
 from glfixed.context import create_backend, Context
 from glfixed.gl import _current
-from glfixed.scene import Light, Material, Mesh, Scene
+from glfixed.scene import Light, Material, Mesh, Scene, Texture
 from glfixed.tracker import defaults
 
 
@@ -109,7 +109,31 @@ class Renderer:
             t.lighting.set_material(face, pname, value, set())
         t.lighting.set_material(face, GL_SHININESS, material.shininess, set(), scalar=True)
 
+    @staticmethod
+    def _texture(t, texture: Texture | None) -> None:
+        """Bind a texture object holding ``texture`` (or turn texturing off)."""
+        t.enable(GL_TEXTURE_2D, texture is not None)
+        if texture is None:
+            return
+        textures = t.textures
+        (name,) = textures.gen(1)
+        textures.bind(GL_TEXTURE_2D, name)
+        h, w = texture.pixels.shape[:2]
+        unpack = {**t.pixel_store, GL_UNPACK_ALIGNMENT: 1}
+        textures.tex_image(GL_TEXTURE_2D, 0, texture.format, w, h, 0, texture.format, GL_UNSIGNED_BYTE,
+                           texture.pixels, unpack)
+        mag, min_plain, min_mipmapped = texture.filter
+        for pname, value in ((GL_TEXTURE_WRAP_S, texture.wrap), (GL_TEXTURE_WRAP_T, texture.wrap),
+                             (GL_TEXTURE_MAG_FILTER, mag),
+                             (GL_TEXTURE_MIN_FILTER, min_mipmapped if texture.mipmaps else min_plain)):
+            textures.tex_parameter(GL_TEXTURE_2D, pname, value, scalar=True)
+        if texture.mipmaps:
+            textures.generate_mipmap(GL_TEXTURE_2D)
+        textures.tex_env(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, texture.mode, scalar=True)
+        textures.tex_env(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, texture.env_color, scalar=False)
+
     def _mesh(self, t, mesh: Mesh, view: np.ndarray, shade_model: int) -> None:
+        self._texture(t, mesh.texture)
         self._material(t, GL_FRONT_AND_BACK, mesh.material)
         if mesh.back_material is not None:
             self._material(t, GL_BACK, mesh.back_material)

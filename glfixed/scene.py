@@ -79,6 +79,50 @@ class Material:
     shininess: float = defaults.MATERIAL_DEFAULTS[GL_SHININESS][0]
 
 
+_WRAPS = {"repeat": GL_REPEAT, "clamp_to_edge": GL_CLAMP_TO_EDGE, "mirrored_repeat": GL_MIRRORED_REPEAT,
+          "clamp": GL_CLAMP, "clamp_to_border": GL_CLAMP_TO_BORDER}
+_ENV_MODES = {"modulate": GL_MODULATE, "decal": GL_DECAL, "replace": GL_REPLACE, "blend": GL_BLEND, "add": GL_ADD}
+_FILTERS = {"nearest": (GL_NEAREST, GL_NEAREST, GL_NEAREST_MIPMAP_NEAREST),
+            "linear": (GL_LINEAR, GL_LINEAR, GL_LINEAR_MIPMAP_LINEAR)}
+_FORMATS = {1: GL_LUMINANCE, 2: GL_LUMINANCE_ALPHA, 3: GL_RGB, 4: GL_RGBA}
+
+
+class Texture:
+    """A 2D texture for a :class:`Mesh`: an image as Pillow and numpy hold it.
+
+    ``image`` is (height, width) or (height, width, 1-4 channels), uint8 or floats
+    in [0, 1], **row 0 at the top** (as images are stored; it is flipped to GL's
+    bottom-first order).  ``wrap``: repeat, clamp_to_edge, mirrored_repeat, clamp,
+    clamp_to_border; ``filter``: nearest or linear (mipmapped when ``mipmaps``);
+    ``mode``: the texture environment (modulate, decal, replace, blend, add).
+    """
+
+    def __init__(self, image, wrap: str = "repeat", filter: str = "linear", mipmaps: bool = True,  # noqa: A002
+                 mode: str = "modulate", env_color: Color = (0.0, 0.0, 0.0, 0.0)) -> None:
+        pixels = np.asarray(image)
+        if pixels.ndim == 2:
+            pixels = pixels[:, :, None]
+        if pixels.ndim != 3 or pixels.shape[2] not in _FORMATS or 0 in pixels.shape[:2]:
+            raise ValueError(f"a texture image is (H, W) or (H, W, 1-4), got {np.asarray(image).shape}")
+        for value, table, what in ((wrap, _WRAPS, "wrap"), (filter, _FILTERS, "filter"), (mode, _ENV_MODES, "mode")):
+            if value not in table:
+                raise ValueError(f"{what} must be one of {sorted(table)}, not {value!r}")
+        if pixels.dtype != np.uint8:
+            pixels = np.round(np.clip(pixels.astype(np.float64), 0.0, 1.0) * 255.0).astype(np.uint8)
+        self.pixels = np.ascontiguousarray(pixels[::-1])  # GL order: row 0 at the bottom
+        self.pixels.flags.writeable = False
+        self.format = _FORMATS[pixels.shape[2]]
+        self.wrap, self.filter, self.mipmaps, self.mode = _WRAPS[wrap], _FILTERS[filter], mipmaps, _ENV_MODES[mode]
+        self.env_color = tuple(env_color)
+
+    @classmethod
+    def from_file(cls, path, **kwargs) -> Texture:
+        """Load PNG, JPEG, TIFF or BMP (see :mod:`glfixed.image`)."""
+        from glfixed.image import load_image
+
+        return cls(load_image(path)[::-1], **kwargs)  # load_image gives GL order
+
+
 class Mesh:
     """Vertex arrays and the GL primitives they form.
 
@@ -89,7 +133,7 @@ class Mesh:
 
     def __init__(self, position, normal=None, color=None, texcoord=None, indices=None, mode: int = GL_TRIANGLES,
                  material: Material | None = None, back_material: Material | None = None,
-                 transform=None) -> None:
+                 transform=None, texture: Texture | None = None) -> None:
         position = np.asarray(position, dtype=np.float32)
         if position.ndim != 2 or position.shape[1] not in (2, 3, 4):
             raise ValueError(f"positions must be (N, 2|3|4), got {position.shape}")
@@ -109,6 +153,7 @@ class Mesh:
             self._groups = [(mode, indices.astype(np.uint32))]
         self.material = material or Material()
         self.back_material = back_material
+        self.texture = texture
         self.transform = np.eye(4) if transform is None else np.asarray(transform, dtype=np.float64)
         for a in (self.position, self.normal, self.color, self.texcoord):
             a.flags.writeable = False

@@ -124,3 +124,44 @@ def test_mesh_from_arrays_draws_triangles():
         image = renderer.render(scene)
     assert tuple(image[8, 8]) == (128, 64, 255, 255)
     assert tuple(image[0, 0]) == (0, 0, 0, 255)
+
+
+def textured_quad_scene(texture) -> Scene:
+    quad = Mesh([(-1, -1, 0), (1, -1, 0), (1, 1, 0), (-1, 1, 0)], indices=[0, 1, 2, 0, 2, 3],
+                texcoord=[(0, 0), (1, 0), (1, 1), (0, 1)], texture=texture)
+    return Scene(meshes=[quad], camera=Camera(eye=(0, 0, 2), ortho_height=2.0))
+
+
+def test_texture_top_row_shows_at_the_top():
+    red, green, blue, white = (255, 0, 0), (0, 255, 0), (0, 0, 255), (255, 255, 255)
+    image = np.array([[red, green], [blue, white]], dtype=np.uint8)  # row 0 is the top, as Pillow has it
+    texture = glfixed.Texture(image, filter="nearest", mipmaps=False, mode="replace")
+    for backend in ("egl", "cpu"):
+        with Renderer(16, 16, backend=backend) as renderer:
+            picture = renderer.render(textured_quad_scene(texture))
+        assert tuple(picture[3, 3, :3]) == red and tuple(picture[3, 12, :3]) == green
+        assert tuple(picture[12, 3, :3]) == blue and tuple(picture[12, 12, :3]) == white
+
+
+def test_texture_modulates_the_lit_colour_on_every_backend(image_compare):
+    rng = np.random.default_rng(7)
+    texture = glfixed.Texture(rng.random((8, 8, 3)), filter="linear", mode="modulate")
+    scene = textured_quad_scene(texture)
+    with Renderer(64, 64, backend="egl") as gpu, Renderer(64, 64, backend="cpu") as cpu:
+        expected, actual = cpu.render(scene), gpu.render(scene)
+    assert expected[..., :3].std() > 10  # the texture shows
+    image_compare(expected, actual, atol=2, max_fraction=0.005, mask_edges=True)
+
+
+def test_texture_from_file_and_bad_textures(tmp_path):
+    from PIL import Image
+
+    Image.fromarray(np.array([[[10, 20, 30]], [[40, 50, 60]]], dtype=np.uint8)).save(tmp_path / "t.png")
+    texture = glfixed.Texture.from_file(tmp_path / "t.png", filter="nearest", mipmaps=False, mode="replace")
+    with Renderer(4, 4, backend="cpu") as renderer:
+        picture = renderer.render(textured_quad_scene(texture))
+    assert tuple(picture[0, 0, :3]) == (10, 20, 30) and tuple(picture[3, 0, :3]) == (40, 50, 60)
+    with pytest.raises(ValueError, match="texture image"):
+        glfixed.Texture(np.zeros((4, 4, 5)))
+    with pytest.raises(ValueError, match="wrap"):
+        glfixed.Texture(np.zeros((4, 4, 3)), wrap="tile")
