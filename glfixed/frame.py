@@ -18,10 +18,11 @@ Conventions, the same for every backend:
   (GL clamps only results).
 * Vertex arrays are ``float32``: position (N, 4), normal (N, 3), color (N, 4),
   texcoord (N, 4).  ``indices`` (uint32) list whole primitives of
-  ``vertices_per_primitive`` vertices each; the **provoking vertex is the last
-  vertex of every primitive**, and triangles keep the winding of the
-  primitive they came from.  For ``GL_FLAT`` quads the tracker splits along
-  b-d, so both halves end on the quad's provoking vertex.
+  ``vertices_per_primitive`` vertices each, and triangles keep the winding
+  of the primitive they came from.  When the state is ``GL_FLAT`` the
+  **provoking vertex is the last vertex of every primitive** (flat quads are
+  split along b-d so both halves end on the quad's provoking vertex); smooth
+  quads split along a-c, as Mesa does, where no provoking vertex matters.
 * Enum-valued fields hold the GL enum (``GL_FLAT``, ``GL_LESS``, ...), from
   :mod:`glfixed.constants`.
 

@@ -48,11 +48,12 @@ def _compiled(name: str) -> bool:
     return name not in NOT_COMPILED and not name.startswith(("glGet", "gluNew", "gluDelete"))
 
 
-def gl_command(fn: F) -> F:
-    """GL's rule: a command that fails records its error, changes nothing, returns None.
+def _command(fn: F, forbidden_in_begin_end: bool) -> F:
+    """Wrap a GL command with GL's rules.
 
-    Between glNewList and glEndList the command is recorded into the list
-    (and, but for GL_COMPILE_AND_EXECUTE, not run now) unless GL runs it at once.
+    A command that fails records its error, changes nothing and returns None.
+    Between glNewList and glEndList it is recorded into the list (and, but for
+    GL_COMPILE_AND_EXECUTE, not run now) unless GL runs it at once.
     """
     compiled = _compiled(fn.__name__)
 
@@ -62,42 +63,21 @@ def gl_command(fn: F) -> F:
         if compiled and t.lists.compiling is not None and t.lists.intercept(command, args, kwargs):
             return None
         try:
+            if forbidden_in_begin_end:
+                t.check_outside_begin_end(fn.__name__)
             return fn(*args, **kwargs)
         except GLError as error:
             t.record_error(error)
             return None
 
     return command  # type: ignore[return-value]
+
+
+def gl_command(fn: F) -> F:
+    """A GL command allowed anywhere (glBegin, glMaterial, glCallList, ...)."""
+    return _command(fn, forbidden_in_begin_end=False)
 
 
 def outside_begin_end(fn: F) -> F:
-    """A command GL forbids between glBegin and glEnd (GL_INVALID_OPERATION there);
-    display lists record it as :func:`gl_command` says."""
-    compiled = _compiled(fn.__name__)
-
-    @functools.wraps(fn)
-    def command(*args, **kwargs):
-        t = tracker()
-        if compiled and t.lists.compiling is not None and t.lists.intercept(command, args, kwargs):
-            return None
-        try:
-            t.check_outside_begin_end(fn.__name__)
-            return fn(*args, **kwargs)
-        except GLError as error:
-            t.record_error(error)
-            return None
-
-    return command  # type: ignore[return-value]
-
-
-def compilable(fn: F) -> F:
-    """A command that cannot fail (glVertex, glColor, gluSphere, ...) recorded into
-    the display list being compiled, like :func:`gl_command`'s."""
-
-    @functools.wraps(fn)
-    def command(*args, **kwargs):
-        if tracker().lists.intercept(command, args, kwargs):
-            return None
-        return fn(*args, **kwargs)
-
-    return command  # type: ignore[return-value]
+    """A GL command GL forbids between glBegin and glEnd (GL_INVALID_OPERATION there)."""
+    return _command(fn, forbidden_in_begin_end=True)

@@ -1,9 +1,9 @@
 """Primitive assembly: a GL begin/end mode and a vertex count -> index lists.
 
 Every mode becomes points, lines or triangles.  Triangles keep the winding of
-the primitive they came from, and the last vertex of every primitive is GL's
-provoking vertex for that primitive (GL 2.1 table 2.12), so flat shading is
-"take the last vertex" for every backend.  Quads split along a-c when smooth
+the primitive they came from.  Assembled for GL_FLAT, the last vertex of every
+primitive is GL's provoking vertex for it (GL 2.1 table 2.12), so flat shading
+is "take the last vertex" for every backend.  Quads split along a-c when smooth
 (what Mesa does for unclipped quads) and along b-d when flat, so that both
 halves end on the quad's provoking vertex d; for flat quads the diagonal
 changes nothing visible on planar quads.
