@@ -321,7 +321,8 @@ def test_setters_and_queries(gl):
     assert glGetError() == GL_NO_ERROR
     assert _fog_state() == (GL_LINEAR, 0.25, 2.0, 7.0, (0.5, 0.25, 1.0, 0.75), 3.0, True)
     glFogiv(GL_FOG_COLOR, (2**31 - 1, 0, 2**31 - 1, -(2**31)))
-    assert np.allclose(glGetFloatv(GL_FOG_COLOR), (1.0, 2**-32, 1.0, -1.0), atol=1e-6)
+    # -2^31 maps to -1, then GL clamps the fog colour to [0, 1] (Mesa: glFogfv((2, -1, .5, 1)) reads (1, 0, .5, 1))
+    assert np.allclose(glGetFloatv(GL_FOG_COLOR), (1.0, 2**-32, 1.0, 0.0), atol=1e-6)
     glFogiv(GL_FOG_MODE, [GL_EXP2])
     assert glGetIntegerv(GL_FOG_MODE) == GL_EXP2
     glAlphaFunc(GL_GEQUAL, 0.25)
@@ -611,3 +612,9 @@ def test_fog_scenes_are_fogged(drawn, render):
         finally:
             FOG_ON[0] = True
         assert np.abs(drawn("egl", name).astype(int) - bare).max() > 40, name
+
+
+def test_fog_color_is_clamped(gl):
+    glFogfv(GL_FOG_COLOR, (2.0, -1.0, 0.5, 1.0))
+    assert glGetError() == GL_NO_ERROR
+    assert np.allclose(glGetFloatv(GL_FOG_COLOR), (1.0, 0.0, 0.5, 1.0))

@@ -21,6 +21,7 @@ from glfixed.tracker.display_lists import DisplayLists
 from glfixed.tracker.lighting import Lighting
 from glfixed.tracker.matrices import MatrixStacks
 from glfixed.tracker.overrides import Overrides
+from glfixed.tracker.values import clamped_color
 from glfixed.tracker.textures import TextureTracker
 from glfixed.tracker.vertices import Vertices
 
@@ -163,7 +164,7 @@ class Tracker:
                 raise GLError(GL_INVALID_ENUM, f"glFog(GL_FOG_MODE): {values[0]} is not a fog mode")
             value: object = mode
         elif pname == GL_FOG_COLOR:
-            value = values[:4]
+            value = clamped_color(values, False, "GL_FOG_COLOR")  # GL clamps it (glFog reference page)
         else:
             if pname == GL_FOG_DENSITY and values[0] < 0.0:
                 raise GLError(GL_INVALID_VALUE, f"glFog(GL_FOG_DENSITY, {values[0]}): must be >= 0")

@@ -29,6 +29,7 @@ from glfixed.constants import *  # noqa: F403
 from glfixed.errors import GLError
 from glfixed.frame import TexGenState, TextureImage, TextureState
 from glfixed.tracker import defaults
+from glfixed.tracker.values import clamped_color
 
 TARGETS = (GL_TEXTURE_1D, GL_TEXTURE_2D)
 MAX_LEVEL = defaults.MAX_TEXTURE_LEVELS - 1
@@ -446,12 +447,7 @@ class TextureTracker:
         if pname not in defaults.TEXTURE_PARAMETER_DEFAULTS:
             raise GLError(GL_INVALID_ENUM, f"glTexParameter: unknown parameter {pname:#x}")
         if pname == GL_TEXTURE_BORDER_COLOR:
-            if scalar:
-                raise GLError(GL_INVALID_ENUM, "GL_TEXTURE_BORDER_COLOR needs glTexParameterfv/iv")
-            flat = np.asarray(values, dtype=np.float64).reshape(-1)
-            if flat.size < 4:
-                raise GLError(GL_INVALID_VALUE, "GL_TEXTURE_BORDER_COLOR needs 4 values")
-            value: object = tuple(float(v) for v in np.clip(np.nan_to_num(flat[:4]), 0.0, 1.0))
+            value: object = clamped_color(values, scalar, "GL_TEXTURE_BORDER_COLOR")
         else:
             v = values if scalar else np.asarray(values, dtype=np.float64).reshape(-1)[0]
             if pname in (GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_MIN_FILTER, GL_TEXTURE_MAG_FILTER):
@@ -494,12 +490,7 @@ class TextureTracker:
                 raise GLError(GL_INVALID_ENUM, f"glTexEnv: {float(v)!r} is not a texture environment mode")
             value: object = mode
         elif pname == GL_TEXTURE_ENV_COLOR:
-            if scalar:
-                raise GLError(GL_INVALID_ENUM, "GL_TEXTURE_ENV_COLOR needs glTexEnvfv/iv")
-            flat = np.asarray(values, dtype=np.float64).reshape(-1)
-            if flat.size < 4:
-                raise GLError(GL_INVALID_VALUE, "GL_TEXTURE_ENV_COLOR needs 4 values")
-            value = tuple(float(c) for c in np.clip(np.nan_to_num(flat[:4]), 0.0, 1.0))
+            value = clamped_color(values, scalar, "GL_TEXTURE_ENV_COLOR")
         else:
             raise GLError(GL_INVALID_ENUM, f"glTexEnv: unknown parameter {pname:#x}")
         if self.env[pname] == value:
