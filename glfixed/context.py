@@ -18,10 +18,13 @@ BACKENDS = ("auto", "egl", "osmesa", "cpu", "legacy")
 class Context:
     """State tracker + backend.  GL commands act on the current one."""
 
-    def __init__(self, backend: Backend, backend_name: str, width: int, height: int) -> None:
+    def __init__(self, backend: Backend, backend_name: str, width: int, height: int, alpha: bool = True) -> None:
         self.backend = backend
         self.backend_name = backend_name
         self.width, self.height = width, height
+        #: the framebuffer has an alpha channel; without one GL reads alpha as 1
+        #: (a GLUT window opened without GLUT_ALPHA)
+        self.alpha = alpha
         self.tracker = Tracker(width, height)
 
     def reset_state(self) -> None:
@@ -41,7 +44,10 @@ class Context:
     def read_color(self) -> np.ndarray:
         """The colour buffer, (height, width, 4) uint8, row 0 at the bottom (GL order)."""
         self.flush()
-        return self.backend.read_color()
+        color = self.backend.read_color()
+        if not self.alpha:
+            color[..., 3] = 255
+        return color
 
     def read_depth(self) -> np.ndarray:
         """The depth buffer, (height, width) float32, row 0 at the bottom."""
@@ -101,16 +107,17 @@ def create_backend(width: int, height: int, backend: str = "auto") -> tuple[Back
     return GpuBackend(ctx, width, height, owns_context=True), platform
 
 
-def create_context(width: int, height: int, backend: str = "auto") -> Context:
+def create_context(width: int, height: int, backend: str = "auto", alpha: bool = True) -> Context:
     """Create a context with a ``width`` x ``height`` framebuffer and make it current.
 
     ``backend``: ``"auto"`` (EGL, else OSMesa), ``"egl"``, ``"osmesa"`` (GPU
     shaders on Mesa), ``"cpu"`` (the numpy reference renderer, no GL needed) or
     ``"legacy"`` (Mesa's own fixed function through PyOpenGL, for comparisons).
+    ``alpha=False``: the framebuffer has no alpha channel, so alpha reads as 1.
     """
     if width <= 0 or height <= 0:
         raise ValueError(f"framebuffer size must be positive, got {width}x{height}")
     impl, name = create_backend(width, height, backend)
-    context = Context(impl, name, width, height)
+    context = Context(impl, name, width, height, alpha=alpha)
     context.make_current()
     return context

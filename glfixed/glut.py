@@ -542,13 +542,7 @@ class Session:
         if self.script is None or frame is None or self.host is None:
             return
         path = self.script.path(frame)
-        image = self.host.context.image()
-        if not self.display_mode & GLUT_ALPHA:
-            image[..., 3] = 255  # a window without GLUT_ALPHA has no alpha channel to show
-        path.parent.mkdir(parents=True, exist_ok=True)
-        from PIL import Image
-
-        Image.fromarray(image, "RGBA").save(path)
+        self.host.context.save(path)
 
 
 _session = Session()
@@ -600,6 +594,7 @@ def glutCreateWindow(title: str | bytes) -> int:
         title = title.decode("utf-8", "replace")
     host = host_factory()
     ctx = host.open(_session, str(title), *_session.init_size, _session.init_position)
+    ctx.alpha = bool(_session.display_mode & GLUT_ALPHA)  # GLUT_RGB alone: no alpha channel
     ctx.make_current()
     _session.host = host
     return 1

@@ -151,3 +151,17 @@ def test_released_contexts_give_their_memory_back():
     for _ in range(30):
         glfixed.create_context(256, 256, backend="egl").release()
     assert rss_mb() - before < 25
+
+
+@pytest.mark.parametrize("backend", ["egl", "cpu"])
+def test_a_framebuffer_without_alpha_reads_alpha_one(backend):
+    """What GL does for a window opened without GLUT_ALPHA: alpha reads as 1."""
+    for alpha, expected in ((True, 0), (False, 255)):
+        ctx = glfixed.create_context(4, 4, backend=backend, alpha=alpha)
+        try:
+            glClearColor(0.2, 0.4, 0.6, 0.0)
+            glClear(GL_COLOR_BUFFER_BIT)
+            pixel = np.frombuffer(glReadPixels(0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE), np.uint8)
+            assert tuple(pixel) == (51, 102, 153, expected)
+        finally:
+            ctx.release()
