@@ -22,6 +22,7 @@ from glfixed.tracker.lighting import Lighting
 from glfixed.tracker.matrices import MatrixStacks
 from glfixed.tracker.overrides import Overrides
 from glfixed.tracker.values import clamped_color
+from glfixed.transforms import to_gl
 from glfixed.tracker.textures import TextureTracker
 from glfixed.tracker.vertices import Vertices
 
@@ -472,7 +473,6 @@ class Tracker:
         m = self.matrices
         matrices = {GL_MODELVIEW_MATRIX: GL_MODELVIEW, GL_PROJECTION_MATRIX: GL_PROJECTION, GL_TEXTURE_MATRIX: GL_TEXTURE}
         if pname in matrices:
-            from glfixed.transforms import to_gl
             return tuple(to_gl(m.top(matrices[pname])))
         depths = {GL_MODELVIEW_STACK_DEPTH: GL_MODELVIEW, GL_PROJECTION_STACK_DEPTH: GL_PROJECTION, GL_TEXTURE_STACK_DEPTH: GL_TEXTURE}
         if pname in depths:
