@@ -25,7 +25,7 @@ import numpy as np
 import pytest
 
 import glfixed
-from glfixed.errors import ContextError
+from scene_images import SceneImages, on_fresh_mesa
 
 import multitexture_scenes as ms
 
@@ -35,71 +35,16 @@ MESA_TOL = {"atol": 1, "max_fraction": 0.001}
 CPU_TOL = {"atol": 2, "max_fraction": 0.005}
 
 
-class Renderer:
-    """One context per backend for the module, images cached per (backend, scene)."""
-
-    def __init__(self) -> None:
-        self.contexts: dict[str, glfixed.Context] = {}
-        self.failures: dict[str, str] = {}
-        self.images: dict[tuple[str, str], np.ndarray] = {}
-        self.g = ms.glfixed_namespace()
-
-    def context(self, backend: str) -> glfixed.Context:
-        if backend in self.failures:
-            oracles.unavailable(backend, self.failures[backend])
-        if backend not in self.contexts:
-            try:
-                self.contexts[backend] = glfixed.create_context(SIZE, SIZE, backend=backend)
-            except (ContextError, ImportError) as error:
-                self.failures[backend] = str(error)
-                oracles.unavailable(backend, str(error))
-        return self.contexts[backend]
-
-    def draw(self, backend: str, key: str, draw_fn) -> np.ndarray:
-        """``draw_fn()`` on ``backend`` from GL's defaults; (H, W, 4), row 0 at the bottom."""
-        if (backend, key) not in self.images:
-            ctx = self.context(backend)
-            ctx.make_current()
-            ctx.reset_state()
-            draw_fn()
-            error = glfixed.gl.glGetError()
-            assert error == glfixed.gl.GL_NO_ERROR, f"{key} on {backend}: GL error {error:#x}"
-            self.images[backend, key] = ctx.read_color()
-        return self.images[backend, key]
-
-    def scene(self, backend: str, name: str) -> np.ndarray:
-        return self.draw(backend, name, partial(CASES[name].scene, self.g))
-
-    def release(self) -> None:
-        for ctx in self.contexts.values():
-            ctx.release()
-        self.contexts.clear()
-        glfixed.gl._current.make_current(None)
-
-
 @pytest.fixture(scope="module")
 def renderer():
-    r = Renderer()
+    r = SceneImages(SIZE, CASES, ms.glfixed_namespace())
     yield r
     r.release()
 
 
 def mesa_direct(scene) -> np.ndarray:
-    """``scene`` as real GL calls on a fresh Mesa compatibility context; row 0 at the bottom."""
-    from glfixed.contexts.compat import create_compat_context
-
-    g = ms.pyopengl_namespace()
-    oracle = create_compat_context(SIZE, SIZE)
-    try:
-        with oracle.current():
-            scene(g)
-            g.glFinish()
-            assert g.glGetError() == 0
-            raw = g.glReadPixels(0, 0, SIZE, SIZE, g.GL_RGBA, g.GL_UNSIGNED_BYTE)
-            data = bytes(raw) if isinstance(raw, (bytes, bytearray)) else np.ascontiguousarray(raw).tobytes()
-            return np.frombuffer(data, np.uint8).reshape(SIZE, SIZE, 4).copy()
-    finally:
-        oracle.release()
+    """``scene`` issued as real GL calls on a fresh Mesa compatibility context; row 0 at the bottom."""
+    return on_fresh_mesa(scene, SIZE, ms.pyopengl_namespace())
 
 
 def covered(image: np.ndarray) -> np.ndarray:
