@@ -78,6 +78,38 @@ def on_glfixed(context, scene: Callable) -> tuple[object, np.ndarray]:
     return result, context.image()
 
 
+def sequence_on_fresh_mesa(sequence: Callable, size: int):
+    """``sequence(OpenGL.GL)`` on a fresh ``size`` x ``size`` Mesa compatibility context (its
+    viewport set): what it returned."""
+    oracles.need("legacy")
+    from glfixed.contexts.compat import create_compat_context
+
+    ctx = create_compat_context(size, size)
+    try:
+        with ctx.current():
+            from OpenGL import GL
+
+            GL.glViewport(0, 0, size, size)
+            return sequence(GL)
+    finally:
+        ctx.release()
+
+
+def sequence_on_fresh_glfixed(sequence: Callable, size: int, backend: str = "cpu"):
+    """``sequence(glfixed.gl)`` on a fresh glfixed context, which must record no GL error:
+    what it returned."""
+    import glfixed
+    import glfixed.gl as gl
+
+    ctx = glfixed.create_context(size, size, backend=backend)
+    try:
+        result = sequence(gl)
+        assert gl.glGetError() == gl.GL_NO_ERROR
+        return result
+    finally:
+        ctx.release()
+
+
 def float_pointer(array: np.ndarray):
     return array.ctypes.data_as(ctypes.POINTER(ctypes.c_float))
 

@@ -14,7 +14,8 @@ import numpy as np
 import pytest
 
 import glfixed
-from glfixed.contexts.compat import create_compat_context  # before OpenGL.GL
+import glfixed.contexts.compat  # noqa: F401  (before anything imports OpenGL.GL)
+from mesa_direct import sequence_on_fresh_glfixed, sequence_on_fresh_mesa
 
 pytestmark = pytest.mark.needs("legacy")
 
@@ -22,27 +23,11 @@ SIZE = 64
 
 
 def _on_mesa(sequence):
-    ctx = create_compat_context(SIZE, SIZE)
-    try:
-        with ctx.current():
-            from OpenGL import GL
-
-            GL.glViewport(0, 0, SIZE, SIZE)
-            return sequence(GL)
-    finally:
-        ctx.release()
+    return sequence_on_fresh_mesa(sequence, SIZE)
 
 
 def _on_glfixed(sequence, backend: str = "cpu"):
-    import glfixed.gl as gl
-
-    ctx = glfixed.create_context(SIZE, SIZE, backend=backend)
-    try:
-        result = sequence(gl)
-        assert gl.glGetError() == gl.GL_NO_ERROR
-        return result
-    finally:
-        ctx.release()
+    return sequence_on_fresh_glfixed(sequence, SIZE, backend)
 
 
 def _draw(gl) -> None:
