@@ -12,6 +12,7 @@ import numpy as np
 import pytest
 
 from glfixed.gl import *  # noqa: F403
+from glfixed.glu import gluLookAt, gluPerspective
 
 #: same rasterizer (GPU vs Mesa, both llvmpipe): 1 LSB, 0.1% of pixels over it
 MESA_TOL = {"atol": 1, "max_fraction": 0.001}
@@ -31,6 +32,25 @@ def pixel_view(width: int, height: int | None = None, depth: bool = False) -> No
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT)
     if depth:
         glEnable(GL_DEPTH_TEST)
+
+
+def lit_view(two_side: bool = False) -> None:
+    """A perspective view from (0, 0, 5) onto the origin, cleared, depth-tested and lit by
+    LIGHT0 from the direction (1, 2, 3); two-sided lighting if asked."""
+    glMatrixMode(GL_PROJECTION)
+    glLoadIdentity()
+    gluPerspective(40.0, 1.0, 1.0, 20.0)
+    glMatrixMode(GL_MODELVIEW)
+    glLoadIdentity()
+    gluLookAt(0.0, 0.0, 5.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0)
+    glClearColor(0.0, 0.0, 0.0, 0.0)
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT)
+    glEnable(GL_DEPTH_TEST)
+    glEnable(GL_LIGHTING)
+    glEnable(GL_LIGHT0)
+    glLightfv(GL_LIGHT0, GL_POSITION, (1.0, 2.0, 3.0, 0.0))
+    if two_side:
+        glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE)
 
 
 def image_of(rendered) -> np.ndarray:

@@ -18,9 +18,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from geometry import MESA_TOL, assert_lines_close, image_of, lit, pixel_view
+from geometry import MESA_TOL, assert_lines_close, image_of, lit_view, lit, pixel_view
 from glfixed.gl import *  # noqa: F403
-from glfixed.glu import gluDeleteQuadric, gluLookAt, gluNewQuadric, gluPerspective, gluSphere
+from glfixed.glu import gluDeleteQuadric, gluNewQuadric, gluPerspective, gluSphere
 
 BACKENDS = ("egl", "cpu", "legacy")
 SIZE = 32
@@ -264,19 +264,7 @@ IMAGE = 96
 
 
 def _lit_view() -> None:
-    glMatrixMode(GL_PROJECTION)
-    glLoadIdentity()
-    gluPerspective(40.0, 1.0, 1.0, 20.0)
-    glMatrixMode(GL_MODELVIEW)
-    glLoadIdentity()
-    gluLookAt(0.0, 0.0, 5.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0)
-    glClearColor(0.0, 0.0, 0.0, 0.0)
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT)
-    glEnable(GL_DEPTH_TEST)
-    glEnable(GL_LIGHTING)
-    glEnable(GL_LIGHT0)
-    glLightfv(GL_LIGHT0, GL_POSITION, (1.0, 2.0, 3.0, 0.0))
-    glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE)
+    lit_view(two_side=True)
     glMaterialfv(GL_FRONT, GL_DIFFUSE, (0.9, 0.6, 0.2, 1.0))
     glMaterialfv(GL_BACK, GL_DIFFUSE, (0.2, 0.4, 0.9, 1.0))
 

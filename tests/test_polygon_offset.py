@@ -15,10 +15,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from geometry import MESA_TOL, assert_lines_close, image_of, lit, pixel_view
+from geometry import MESA_TOL, assert_lines_close, image_of, lit_view, lit, pixel_view
 from glfixed.frame import POLYGON_OFFSET_R
 from glfixed.gl import *  # noqa: F403
-from glfixed.glu import gluLookAt, gluPerspective
 
 BACKENDS = ("egl", "cpu", "legacy")
 SIZE = 64
@@ -211,25 +210,10 @@ def test_wireframe_over_solid(render, backend):
 IMAGE = 96
 
 
-def _lit_view() -> None:
-    glMatrixMode(GL_PROJECTION)
-    glLoadIdentity()
-    gluPerspective(40.0, 1.0, 1.0, 20.0)
-    glMatrixMode(GL_MODELVIEW)
-    glLoadIdentity()
-    gluLookAt(0.0, 0.0, 5.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0)
-    glClearColor(0.0, 0.0, 0.0, 0.0)
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT)
-    glEnable(GL_DEPTH_TEST)
-    glEnable(GL_LIGHTING)
-    glEnable(GL_LIGHT0)
-    glLightfv(GL_LIGHT0, GL_POSITION, (1.0, 2.0, 3.0, 0.0))
-
-
 def wire_over_solid() -> None:
     from glfixed.glut import glutSolidCube, glutSolidTorus
 
-    _lit_view()
+    lit_view()
     glRotatef(25.0, 1.0, 1.0, 0.0)
     glEnable(GL_POLYGON_OFFSET_FILL)
     glPolygonOffset(1.0, 1.0)
@@ -245,7 +229,7 @@ def wire_over_solid() -> None:
 
 def offset_outlines_on_a_plane() -> None:
     """Outlines pulled forward (GL_POLYGON_OFFSET_LINE) over the plane they lie in."""
-    _lit_view()
+    lit_view()
     glDisable(GL_LIGHTING)
     glRotatef(50.0, 1.0, 0.3, 0.0)
     glColor3f(0.3, 0.3, 0.8)
