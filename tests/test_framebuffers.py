@@ -489,6 +489,27 @@ def test_headless_glut_reports_its_buffers(tmp_path, name):
     assert json.loads(result.stdout.strip().splitlines()[-1]) == _expected(display_mode_config(mode))
 
 
+def _first_frames(tmp_path: Path, stem: str, source: str) -> tuple[np.ndarray, np.ndarray]:
+    """The first frame of the GLUT program ``source`` on real freeglut + Mesa (under Xvfb)
+    and with its imports swapped, headless: (freeglut's, glfixed's)."""
+    from test_glut_programs import DRIVER, swap_imports
+
+    program = tmp_path / f"{stem}.py"
+    program.write_text(source)
+    server = Xvfb()
+    try:
+        real = run([str(DRIVER), str(program), str(tmp_path / "freeglut"), "1"], tmp_path,
+                   DISPLAY=server.display, PYOPENGL_PLATFORM=None)
+    finally:
+        server.stop()
+    assert real.returncode == 0, real.stderr
+    swapped = tmp_path / f"{stem}_glfixed.py"
+    swapped.write_text(swap_imports(source))
+    ours = run([str(swapped)], tmp_path, GLFIXED_GLUT="headless", GLFIXED_GLUT_OUT=str(tmp_path / "glfixed"))
+    assert ours.returncode == 0, ours.stderr
+    return load_png(tmp_path / "freeglut" / "frame_000.png"), load_png(tmp_path / "glfixed" / f"{stem}_glfixed_000.png")
+
+
 CAPTURE_PROGRAM = """
 # frames: 1
 from OpenGL.GL import *
@@ -522,23 +543,7 @@ glutMainLoop()
     ("GLUT_RGB", True, RED),  # glutSwapBuffers of a single-buffered window: the front at that call
 ], ids=["double-swap", "double-no-swap", "single", "single-swap"])
 def test_glut_records_what_the_window_shows_as_the_driver_does(tmp_path, mode, swap, expected):
-    from test_glut_programs import DRIVER, swap_imports
-
-    program = tmp_path / "capture.py"
-    program.write_text(CAPTURE_PROGRAM.format(mode=mode, swap=swap))
-    server = Xvfb()
-    try:
-        real = run([str(DRIVER), str(program), str(tmp_path / "freeglut"), "1"], tmp_path,
-                   DISPLAY=server.display, PYOPENGL_PLATFORM=None)
-    finally:
-        server.stop()
-    assert real.returncode == 0, real.stderr
-    swapped = tmp_path / "capture_glfixed.py"
-    swapped.write_text(swap_imports(program.read_text()))
-    ours = run([str(swapped)], tmp_path, GLFIXED_GLUT="headless", GLFIXED_GLUT_OUT=str(tmp_path / "glfixed"))
-    assert ours.returncode == 0, ours.stderr
-    freeglut = load_png(tmp_path / "freeglut" / "frame_000.png")
-    glfixed_frame = load_png(tmp_path / "glfixed" / "capture_glfixed_000.png")
+    freeglut, glfixed_frame = _first_frames(tmp_path, "capture", CAPTURE_PROGRAM.format(mode=mode, swap=swap))
     assert (freeglut == expected).all()
     assert (glfixed_frame == expected).all()
 
@@ -574,22 +579,7 @@ glutMainLoop()
 def test_glut_program_without_glut_depth_draws_without_depth_test(tmp_path, mode, right):
     """Without GLUT_DEPTH, glEnable(GL_DEPTH_TEST) changes nothing: the quad drawn behind
     shows, on freeglut + Mesa and headless alike; with GLUT_DEPTH it is hidden."""
-    from test_glut_programs import DRIVER, swap_imports
-
-    program = tmp_path / "depth.py"
-    program.write_text(DEPTH_PROGRAM.format(mode=mode))
-    server = Xvfb()
-    try:
-        real = run([str(DRIVER), str(program), str(tmp_path / "freeglut"), "1"], tmp_path,
-                   DISPLAY=server.display, PYOPENGL_PLATFORM=None)
-    finally:
-        server.stop()
-    assert real.returncode == 0, real.stderr
-    swapped = tmp_path / "depth_glfixed.py"
-    swapped.write_text(swap_imports(program.read_text()))
-    ours = run([str(swapped)], tmp_path, GLFIXED_GLUT="headless", GLFIXED_GLUT_OUT=str(tmp_path / "glfixed"))
-    assert ours.returncode == 0, ours.stderr
-    for image in (load_png(tmp_path / "freeglut" / "frame_000.png"), load_png(tmp_path / "glfixed" / "depth_glfixed_000.png")):
+    for image in _first_frames(tmp_path, "depth", DEPTH_PROGRAM.format(mode=mode)):
         assert tuple(image[8, 2]) == RED and tuple(image[8, 13]) == right
 
 
