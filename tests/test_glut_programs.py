@@ -14,7 +14,9 @@ for whole programs; both sides rasterize with llvmpipe).
 A program's first lines may set ``# frames: N`` and ``# keys: ...`` (the
 ``GLFIXED_GLUT_KEYS`` syntax; key ``i`` is typed before frame ``i``; a
 ``<MENU:BUTTON:PATH>`` token chooses a menu entry there, on freeglut through the
-driver's record of the program's menus).
+driver's record of the program's menus).  ``# xfail: FRAMES -- REASON`` (frame numbers
+separated by commas) marks frames known to differ, strictly: the other frames must match,
+and the test fails if a listed frame matches.
 """
 
 from __future__ import annotations
@@ -26,7 +28,7 @@ import numpy as np
 import pytest
 
 from _glut_helpers import Xvfb, load_png, run
-from glfixed.testing import assert_images_close
+from glfixed.testing import assert_images_close, compare_images
 
 pytestmark = pytest.mark.needs("legacy", "glut", "xvfb")
 
@@ -72,11 +74,20 @@ def test_program_matches_freeglut_and_mesa(program: Path, tmp_path: Path, displa
                GLFIXED_GLUT_KEYS=keys, GLFIXED_GLUT_OUT=str(tmp_path / "glfixed"))
     assert ours.returncode == 0, f"glfixed run failed:\n{ours.stdout}\n{ours.stderr}"
 
+    known, _, reason = header(source, "xfail", "").partition(" -- ")
+    known_frames = {int(f) for f in known.split(",") if f.strip()}
+    unexpectedly_matching = []
     for frame in range(frames):
         expected = load_png(tmp_path / "freeglut" / f"frame_{frame:03d}.png")
         actual = load_png(tmp_path / "glfixed" / f"{program.stem}_{frame:03d}.png")
         assert len(np.unique(expected.reshape(-1, 4), axis=0)) > 2, "freeglut drew no real picture"
-        assert_images_close(expected, actual, name=f"{program.stem}_{frame:03d}", atol=2, max_fraction=0.01)
+        if frame not in known_frames:
+            assert_images_close(expected, actual, name=f"{program.stem}_{frame:03d}", atol=2, max_fraction=0.01)
+        elif compare_images(expected, actual, atol=2, max_fraction=0.01).passed:
+            unexpectedly_matching.append(frame)
+    assert not unexpectedly_matching, f"frames {unexpectedly_matching} marked xfail match now: remove the mark"
+    if known_frames:
+        pytest.xfail(reason)
 
 
 def test_swap_imports_changes_only_the_imports():
