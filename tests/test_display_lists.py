@@ -115,6 +115,23 @@ def test_nested_lists_and_call_lists(gl):
     assert glGetFloatv(GL_MODELVIEW_MATRIX)[3][0] == 6
 
 
+
+@pytest.mark.parametrize("names", [bytes([0, 1, 0]), [0, 1, 0], np.array([0, 1, 0], np.uint8), (0, 1, 0)],
+                         ids=["bytes", "list", "numpy", "tuple"])
+def test_call_lists_takes_pyopengls_one_argument_form(gl, names):
+    # PyOpenGL's glCallLists(lists): bytes are GL_UNSIGNED_BYTE names, the rest GL_UNSIGNED_INT
+    inner = glGenLists(2)
+    glNewList(inner, GL_COMPILE)
+    glTranslatef(1, 0, 0)
+    glEndList()
+    glNewList(inner + 1, GL_COMPILE)
+    glTranslatef(0, 10, 0)
+    glEndList()
+    glListBase(inner)
+    glCallLists(names)  # inner, inner + 1, inner
+    assert glGetFloatv(GL_MODELVIEW_MATRIX)[3][:2].tolist() == [2, 10]
+    assert glGetError() == GL_NO_ERROR
+
 def test_client_arrays_are_read_at_compile_time(gl):
     vertices = np.array([(-1, -1, 0), (1, -1, 0), (-1, 1, 0)], dtype=np.float32)
     glEnableClientState(GL_VERTEX_ARRAY)

@@ -69,8 +69,15 @@ def glCallList(list: int) -> None:  # noqa: A002
 
 
 @gl_command
-def glCallLists(n: int, type: int, lists) -> None:  # noqa: A002
-    """Run ``n`` lists whose names (plus glListBase) are in ``lists`` of ``type``."""
+def glCallLists(n, type: int | None = None, lists=None) -> None:  # noqa: A002
+    """Run ``n`` lists whose names (plus glListBase) are in ``lists`` of ``type``.
+
+    PyOpenGL's one-argument form ``glCallLists(names)`` takes bytes as GL_UNSIGNED_BYTE
+    names and anything else as GL_UNSIGNED_INT names, all of them."""
+    if type is None and lists is None:
+        lists = n
+        type = GL_UNSIGNED_BYTE if isinstance(lists, (bytes, bytearray)) else GL_UNSIGNED_INT
+        n = len(lists) if isinstance(lists, (bytes, bytearray)) else np.asarray(lists).size
     if type not in _NAME_TYPES:
         raise GLError(GL_INVALID_ENUM, f"glCallLists: type {int(type):#x}")
     if isinstance(lists, (bytes, bytearray)):
