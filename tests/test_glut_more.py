@@ -26,7 +26,8 @@ GET = ("GLUT_INIT_STATE", "GLUT_INIT_MAJOR_VERSION", "GLUT_INIT_MINOR_VERSION", 
        "GLUT_WINDOW_CURSOR", "GLUT_WINDOW_COLORMAP_SIZE", "GLUT_WINDOW_ACCUM_RED_SIZE", "GLUT_WINDOW_ACCUM_GREEN_SIZE",
        "GLUT_WINDOW_ACCUM_BLUE_SIZE", "GLUT_WINDOW_ACCUM_ALPHA_SIZE", "GLUT_DISPLAY_MODE_POSSIBLE",
        "GLUT_WINDOW_BORDER_WIDTH", "GLUT_WINDOW_HEADER_HEIGHT", "GLUT_RENDERING_CONTEXT", "GLUT_WINDOW_DOUBLEBUFFER",
-       "GLUT_WINDOW_RGBA", "GLUT_INIT_DISPLAY_MODE", "GLUT_WINDOW_WIDTH", "GLUT_WINDOW_HEIGHT")
+       "GLUT_WINDOW_RGBA", "GLUT_INIT_DISPLAY_MODE", "GLUT_WINDOW_WIDTH", "GLUT_WINDOW_HEIGHT",
+       "GLUT_SCREEN_WIDTH", "GLUT_SCREEN_HEIGHT")
 DEVICE = ("GLUT_HAS_KEYBOARD", "GLUT_HAS_MOUSE", "GLUT_HAS_SPACEBALL", "GLUT_HAS_DIAL_AND_BUTTON_BOX", "GLUT_HAS_TABLET",
           "GLUT_NUM_MOUSE_BUTTONS", "GLUT_NUM_SPACEBALL_BUTTONS", "GLUT_NUM_BUTTON_BOX_BUTTONS", "GLUT_NUM_DIALS",
           "GLUT_NUM_TABLET_BUTTONS", "GLUT_DEVICE_IGNORE_KEY_REPEAT", "GLUT_DEVICE_KEY_REPEAT", "GLUT_HAS_JOYSTICK",
@@ -102,6 +103,38 @@ def test_window_status_and_visibility_after_the_first_reshape(session):
     glut.glutMainLoop()
     assert log == ["reshape", ("status", glut.GLUT_FULLY_RETAINED), ("visibility", glut.GLUT_VISIBLE), "display",
                    "close"]
+
+
+def test_full_screen_takes_the_virtual_screen(session, monkeypatch):
+    # freeglut's full-screen window on the tests' 1024x768 Xvfb is 1024x768
+    # (tests/glut_programs/nehe_lesson02_05.py compares the frames)
+    log = []
+    glut.glutInitWindowSize(40, 30)
+    glut.glutCreateWindow("t")
+    glut.glutFullScreen()
+    assert (glut.glutGet(glut.GLUT_WINDOW_WIDTH), glut.glutGet(glut.GLUT_WINDOW_HEIGHT)) == (1024, 768)
+    assert (glut.glutGet(glut.GLUT_SCREEN_WIDTH), glut.glutGet(glut.GLUT_SCREEN_HEIGHT)) == (1024, 768)
+    glut.glutReshapeFunc(lambda w, h: log.append((w, h)))
+
+    def display():
+        if len(log) == 1:
+            glut.glutFullScreenToggle()  # back to the window's own size, with a reshape
+        log.append("display")
+
+    glut.glutDisplayFunc(display)
+    monkeypatch.setenv("GLFIXED_GLUT_FRAMES", "2")
+    glut.glutMainLoop()
+    assert log == [(1024, 768), (40, 30), "display", "display"]
+
+
+def test_virtual_screen_size_is_configurable(session, monkeypatch):
+    monkeypatch.setenv("GLFIXED_GLUT_SCREEN", "64x48")
+    glut.glutCreateWindow("t")
+    glut.glutFullScreen()
+    assert (glut.glutGet(glut.GLUT_WINDOW_WIDTH), glut.glutGet(glut.GLUT_SCREEN_HEIGHT)) == (64, 48)
+    monkeypatch.setenv("GLFIXED_GLUT_SCREEN", "big")
+    with pytest.raises(ValueError, match="WIDTHxHEIGHT"):
+        glut.glutFullScreen()
 
 
 def test_mouse_wheel_callback_takes_the_wheel(session):

@@ -63,6 +63,10 @@ in a window, headless in CI, or scripted:
     the back buffer just before the swap (the front buffer of a single-buffered
     window), else, when the display callback returns, the front buffer
     (``tests/freeglut_driver.py`` records freeglut + Mesa frames the same way).
+``GLFIXED_GLUT_SCREEN``
+    headless: the virtual screen, ``WIDTHxHEIGHT`` (default ``1024x768``):
+    :func:`glutFullScreen` gives the window its size, as freeglut's full-screen
+    window takes the screen's, and ``glutGet(GLUT_SCREEN_WIDTH/HEIGHT)`` report it.
 ``GLFIXED_GLUT_FRAME_MS``
     headless only: the virtual time between frames (default 16).  Headless,
     ``glutGet(GLUT_ELAPSED_TIME)`` is ``frame * FRAME_MS`` and timers fire by that
@@ -226,7 +230,14 @@ def glutPositionWindow(x: int, y: int) -> None:
 
 
 def glutFullScreen() -> None:
-    pass
+    """In a window: nothing yet.  Headless: the window takes the virtual screen's size
+    (``GLFIXED_GLUT_SCREEN``, 1024x768 by default), as freeglut's takes the screen."""
+    host = _window_host()
+    if host.headless:
+        from glfixed.glut.window import current_state
+
+        current_state().full_screen = True
+        host.set_full_screen(True)
 
 
 def glutSetOption(what: int, value: int) -> None:
@@ -388,6 +399,10 @@ def glutGet(state: int) -> int:
             return 0
         return window.position[0 if state == GLUT_WINDOW_X else 1]
     if state in (GLUT_SCREEN_WIDTH, GLUT_SCREEN_HEIGHT):
+        if host is not None and host.headless:
+            from glfixed.glut.screen import headless_screen_size
+
+            return headless_screen_size()[0 if state == GLUT_SCREEN_WIDTH else 1]
         return 0
     if state == GLUT_MENU_NUM_ITEMS:
         return s.menus.num_items()

@@ -82,9 +82,28 @@ class HeadlessHost(Host):
             self.context.resize(width, height)
             self.session.reshape(width, height)
 
+    def set_full_screen(self, full: bool) -> None:
+        """Take the virtual screen's size (``glfixed/glut/screen.py``), or go back to the
+        size before; before the main loop only the size changes (its first reshape
+        reports it, as freeglut's does)."""
+        from glfixed.glut.screen import headless_screen_size
+
+        if full:
+            self.windowed_size = getattr(self, "windowed_size", None) or self.size
+            width, height = headless_screen_size()
+        elif getattr(self, "windowed_size", None):
+            (width, height), self.windowed_size = self.windowed_size, None
+        else:
+            return
+        if getattr(self, "running", False):
+            self.reshape_window(width, height)
+        elif (width, height) != self.size:
+            self.context.resize(width, height)
+
     def run(self, session: Session) -> None:
         script = session.script
         assert script is not None
+        self.running = True
         session.reshape(*self.size)
         session.shown()
         for frame in range(script.frames or 1):

@@ -123,6 +123,9 @@ def glutPopWindow() -> None:
 def glutFullScreenToggle() -> None:
     current_state().full_screen = not current_state().full_screen
     _on_window(lambda w: w.set_fullscreen(current_state().full_screen))
+    host = _g()._session.host
+    if host is not None and host.headless:
+        host.set_full_screen(current_state().full_screen)
 
 
 #: GLUT cursors -> pyglet's system cursor names (None: hide the cursor)
