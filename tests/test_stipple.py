@@ -441,3 +441,71 @@ def test_gpu_matches_cpu_reference(render, image_compare, name):
     cpu = image_of(render("cpu", SCENES[name], IMAGE))
     gpu = image_of(render("egl", SCENES[name], IMAGE))
     assert_lines_close(image_compare, cpu, gpu, CPU_MOVED.get(name, 0))
+
+
+# -- 45-degree lines: Mesa's exact window positions ------------------------------------------
+#: (width, factor, pattern, mode, vertices) of stippled lines and strips at 45 degrees, in a
+#: 96x96 window (not a power of two: window = ndc * 48 + 48 rounds), drawn smooth-shaded;
+#: found to differ on the GPU backend before it matched Mesa's draw module exactly
+DIAGONALS = (
+    (1.0, 1, 0x975D, GL_LINE_STRIP, ((27.171, 17.171), (11.001, 1.0), (6.001, 6.0), (35.191, 35.19))),
+    (2.0, 2, 0x9ECD, GL_LINE_STRIP, ((22.444, 11.816), (33.26, 1.0), (38.26, 6.0), (43.26, 1.0))),
+    (3.0, 1, 0x1C47, GL_LINE_STRIP, ((71.197, 30.612), (34.493, 67.316), (70.702, 31.107), (40.595, 1.0))),
+    (1.0, 1, 0xA07F, GL_LINES, ((16.076, 30.656), (1.165, 15.745), (60.1, 3.4), (20.1, 43.4))),
+    (2.0, 1, 0x00FF, GL_LINES, ((4.3, 8.8), (44.3, 48.8), (90.7, 60.2), (50.7, 20.2))),
+    (3.0, 2, 0x3F07, GL_LINE_LOOP, ((48.3, 10.1), (85.3, 47.1), (48.3, 84.1), (11.3, 47.1))),
+)
+
+
+@pytest.mark.needs("legacy")
+@pytest.mark.parametrize("case", range(len(DIAGONALS)))
+def test_diagonal_stippled_lines_match_mesa(render, image_compare, case):
+    """Mesa's window transform is one fused multiply-add (ndc * scale + translate), its
+    stipple stage counts ceil(max(|dx|, |dy|)) on those float32 positions and hands the
+    dashes' own window positions to the rasterizer, where at 45 degrees one unit in the
+    last place decides which axis of a line is its major one (and so its pixels)."""
+    width, factor, pattern, mode, points = DIAGONALS[case]
+
+    def scene():
+        glMatrixMode(GL_PROJECTION)
+        glLoadIdentity()
+        glOrtho(0, IMAGE, 0, IMAGE, -1, 1)
+        glMatrixMode(GL_MODELVIEW)
+        glLoadIdentity()
+        glClearColor(0, 0, 0, 0)
+        glClear(GL_COLOR_BUFFER_BIT)
+        glShadeModel(GL_SMOOTH)
+        glEnable(GL_LINE_STIPPLE)
+        glLineStipple(factor, pattern)
+        glLineWidth(width)
+        glBegin(mode)
+        for i, (x, y) in enumerate(points):
+            glColor4f(0.2 + 0.2 * i, 1.0 - 0.25 * i, 0.5, 1.0)
+            glVertex2f(x, y)
+        glEnd()
+
+    mesa = image_of(render("legacy", scene, IMAGE))
+    gpu = image_of(render("egl", scene, IMAGE))
+    assert (mesa[..., 3] != 0).sum() > 20
+    image_compare(mesa, gpu, name="mesa-vs-gpu", atol=1, max_fraction=0.0)
+
+
+def test_exact_clip_coordinates_give_back_every_window_position():
+    """Through the viewport (-V, -V, 2V, 2V) every float32 window position of an
+    orthographic line (w = 1) has clip coordinates the GPU's x * (1 / w) * V maps back to
+    it exactly (checked here in that float32 arithmetic; through the real 96-wide
+    viewport, with its + 48, about a third of these positions have none); with w != 1,
+    within one unit in the last place."""
+    from glfixed.backends.primitive_pipeline import exact_clip_xy, exact_viewport
+
+    v = exact_viewport((0, 0, 96, 96), (96, 96))
+    assert v == 128 and exact_viewport((0, 0, 640, 480), (640, 480)) == 1024
+    rng = np.random.default_rng(3)
+    win = np.concatenate([rng.uniform(0, 96, (2000, 2)), np.full((2000, 1), 0.5),
+                          1.0 / rng.choice([1.0, 1.0, 3.7, 0.31, 12.5], (2000, 1))], axis=1).astype(np.float32)
+    clip = exact_clip_xy(win, v)
+    w = (1.0 / win[:, 3:4].astype(np.float64)).astype(np.float32)
+    back = (clip * (np.float32(1.0) / w)).astype(np.float32) * np.float32(v)
+    ortho = w[:, 0] == 1
+    assert ortho.sum() > 500 and np.array_equal(back[ortho], win[ortho, :2])
+    assert np.all(np.abs(back.astype(np.float64) - win[:, :2]) <= np.spacing(win[:, :2]))

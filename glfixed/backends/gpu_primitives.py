@@ -21,7 +21,8 @@ from typing import Any
 import moderngl
 import numpy as np
 
-from glfixed.backends.primitive_pipeline import Layout, Viewport, line_runs, triangle_runs, vertex_rows
+from glfixed.backends.primitive_pipeline import (Layout, Viewport, exact_clip_xy, exact_viewport, line_runs,
+                                                 triangle_runs, vertex_rows)
 from glfixed.backends.shader_source import TEXTURE_UNITS
 from glfixed.frame import LINES, POINTS, TRIANGLES, Draw
 
@@ -157,6 +158,16 @@ class PrimitiveStage:
         prog = self._program(defines, capture=False)
         columns = np.concatenate([np.r_[0:4], 8 + np.arange(size)])
         data = np.concatenate([run.vertices[:, columns] for run in runs]).astype(np.float32)
+        # lines go to the rasterizer at exactly the window positions the pipeline cut
+        # them at, as Mesa's stipple stage hands its own on (a unit in the last place
+        # decides a 45-degree line's pixels)
+        exact = exact_viewport(draw.state.viewport, (self.ctx.fbo.width, self.ctx.fbo.height))
+        first = 0
+        for run in runs:
+            count = len(run.vertices)
+            if run.kind == LINES and exact is not None:
+                data[first:first + count, 0:2] = exact_clip_xy(run.vertices[:, 4:8], exact)
+            first += count
         vbo = self.ctx.buffer(np.ascontiguousarray(data).tobytes())
         fmt = " ".join(f"{n}f" for _, n in inputs)
         vao = self.ctx.vertex_array(prog.program, [(vbo, fmt, *(name for name, _ in inputs))], skip_errors=True)
@@ -165,7 +176,10 @@ class PrimitiveStage:
             for run in runs:
                 count = len(run.vertices)
                 self._bind(prog, draw, run.kind)
+                if run.kind == LINES and exact is not None:
+                    self.ctx.viewport = (-exact, -exact, 2 * exact, 2 * exact)
                 vao.render(_MODES[run.kind], vertices=count, first=first)
+                self.ctx.viewport = tuple(int(v) for v in draw.state.viewport)
                 first += count
         finally:
             vao.release()

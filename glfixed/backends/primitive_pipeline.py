@@ -74,10 +74,13 @@ class Viewport:
 
     def window(self, clip: np.ndarray) -> np.ndarray:
         """(..., 4) window x, y, z and 1/w of clip coordinates (vertices at w = 0, which
-        clipping removes, get infinities)."""
+        clipping removes, get infinities).  Mesa's draw module scales and translates with
+        one fused multiply-add (measured through feedback: every coordinate of 2000 random
+        vertices), which the float64 product and sum rounded once to float32 reproduce."""
         with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
             oow = np.float32(1.0) / clip[..., 3:4]
-            xyz = clip[..., :3] * oow * self.scale + self.translate
+            ndc = (clip[..., :3] * oow).astype(np.float32)
+            xyz = ndc.astype(np.float64) * self.scale.astype(np.float64) + self.translate.astype(np.float64)
         return np.concatenate([xyz, oow], axis=-1).astype(np.float32)
 
     def clip(self, win: np.ndarray) -> np.ndarray:
@@ -85,6 +88,40 @@ class Viewport:
         w = 1.0 / win[..., 3:4].astype(np.float64)
         ndc = (win[..., :3].astype(np.float64) - self.translate) / self.scale
         return np.concatenate([ndc * w, w], axis=-1).astype(np.float32)
+
+
+def exact_viewport(viewport: tuple[int, int, int, int], framebuffer: tuple[int, int]) -> int | None:
+    """V, a power of two, for drawing lines through the viewport (-V, -V, 2V, 2V): window
+    = ndc * V exactly, so every float32 window position has clip coordinates that give it
+    back (through the real viewport, positions near the window's origin fall between
+    the values ndc * w / 2 + x can reach).  None when that viewport would pass GL's limit."""
+    x, y, w, h = (int(v) for v in viewport)
+    reach = max(abs(x), abs(y), x + w, y + h, *framebuffer, 1)
+    v = 1 << (reach - 1).bit_length()
+    return v if 2 * v <= 16384 else None
+
+
+def exact_clip_xy(win: np.ndarray, v: int) -> np.ndarray:
+    """(N, 2) clip x, y for (N, 4) window rows (x, y, z, 1/w) under the viewport of
+    :func:`exact_viewport`: the float32 values whose x * (1 / w) * V the GPU computes as
+    the window x, y, searched a few units in the last place around (x / V) * w."""
+    w = (1.0 / win[:, 3:4].astype(np.float64)).astype(np.float32)
+    ndc = (win[:, :2] / np.float32(v)).astype(np.float32)  # exact: V is a power of two
+    clip = (ndc.astype(np.float64) * w).astype(np.float32)
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+        oow = np.float32(1.0) / w
+        off = (clip * oow).astype(np.float32) != ndc
+        for step in (1, -1, 2, -2, 3, -3):
+            if not off.any():
+                break
+            towards = np.float32(np.inf if step > 0 else -np.inf)
+            trial = clip
+            for _ in range(abs(step)):
+                trial = np.nextafter(trial, towards)
+            hit = off & ((trial * oow).astype(np.float32) == ndc)
+            clip = np.where(hit, trial, clip).astype(np.float32)
+            off &= ~hit
+    return clip
 
 
 # ---------------------------------------------------------------------------
