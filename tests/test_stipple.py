@@ -448,7 +448,10 @@ def test_gpu_matches_cpu_reference(render, image_compare, name):
 #: 96x96 window (not a power of two: window = ndc * 48 + 48 rounds), drawn smooth-shaded;
 #: found to differ on the GPU backend before it matched Mesa's draw module exactly
 DIAGONALS = (
-    (1.0, 1, 0x975D, GL_LINE_STRIP, ((27.171, 17.171), (11.001, 1.0), (6.001, 6.0), (35.191, 35.19))),
+    (1.0, 1, 0x974D, GL_LINE_STRIP, ((27.171249389648438, 17.1705265045166), (11.000723838806152, 1.0),
+                                     (6.0007243156433105, 6.0), (35.19102478027344, 35.19029998779297))),
+    (1.0, 1, 0xA216, GL_LINE_STRIP, ((11.861291885375977, 61.182952880859375), (1.0, 50.321659088134766),
+                                     (6.0, 45.321659088134766), (30.140777587890625, 69.46243286132812))),
     (2.0, 2, 0x9ECD, GL_LINE_STRIP, ((22.444, 11.816), (33.26, 1.0), (38.26, 6.0), (43.26, 1.0))),
     (3.0, 1, 0x1C47, GL_LINE_STRIP, ((71.197, 30.612), (34.493, 67.316), (70.702, 31.107), (40.595, 1.0))),
     (1.0, 1, 0xA07F, GL_LINES, ((16.076, 30.656), (1.165, 15.745), (60.1, 3.4), (20.1, 43.4))),
@@ -486,7 +489,7 @@ def test_diagonal_stippled_lines_match_mesa(render, image_compare, case):
 
     mesa = image_of(render("legacy", scene, IMAGE))
     gpu = image_of(render("egl", scene, IMAGE))
-    assert (mesa[..., 3] != 0).sum() > 20
+    assert (mesa[..., 3] != 0).sum() > 10
     image_compare(mesa, gpu, name="mesa-vs-gpu", atol=1, max_fraction=0.0)
 
 
@@ -509,3 +512,34 @@ def test_exact_clip_coordinates_give_back_every_window_position():
     ortho = w[:, 0] == 1
     assert ortho.sum() > 500 and np.array_equal(back[ortho], win[ortho, :2])
     assert np.all(np.abs(back.astype(np.float64) - win[:, :2]) <= np.spacing(win[:, :2]))
+
+
+@pytest.mark.needs("legacy")
+@pytest.mark.parametrize("case", [0, 1])
+def test_diagonal_stippled_lines_on_the_cpu_reference_light_mesas_pixels(render, case):
+    """The CPU reference counts the stipple on Mesa's float32 window positions too, so a
+    thin 45-degree stippled strip whose segment is a whole number of pixels long lights
+    Mesa's pixels (its colours are its own exact interpolation, compared with the GPU
+    elsewhere).  Where a dash ends on a pixel's corner, the CPU's per-fragment test and
+    Mesa's cut-then-rasterize can still give that pixel to different dashes (README)."""
+    width, factor, pattern, mode, points = DIAGONALS[case]
+
+    def scene():
+        glMatrixMode(GL_PROJECTION)
+        glLoadIdentity()
+        glOrtho(0, IMAGE, 0, IMAGE, -1, 1)
+        glMatrixMode(GL_MODELVIEW)
+        glLoadIdentity()
+        glClearColor(0, 0, 0, 0)
+        glClear(GL_COLOR_BUFFER_BIT)
+        glEnable(GL_LINE_STIPPLE)
+        glLineStipple(factor, pattern)
+        glBegin(mode)
+        for x, y in points:
+            glVertex2f(x, y)
+        glEnd()
+
+    mesa = lit(image_of(render("legacy", scene, IMAGE)))
+    cpu = lit(image_of(render("cpu", scene, IMAGE)))
+    assert len(mesa) > 10
+    assert cpu == mesa

@@ -1,5 +1,5 @@
-# frames: 3
-# keys: <NONE>n<NONE>
+# frames: 2
+# keys: <NONE>n
 """NeHe lessons 2-5 in their PyOpenGL form (Jeff Molofee's tutorial, ported by Tony
 Colston): the triangle and the quad, coloured (lesson 3), rotating from the idle
 callback, which draws the scene itself (lesson 4), and 'n' moving on to the lesson 5

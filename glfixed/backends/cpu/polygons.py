@@ -135,9 +135,20 @@ def stipple_counters(lengths: np.ndarray, restart: np.ndarray) -> np.ndarray:
 
 
 def line_lengths(lines: np.ndarray, viewport) -> np.ndarray:
-    """max(|dx|, |dy|) of (S, 2, K) clip-space lines in window space."""
-    w = window(lines[:, :, :4], viewport)
-    return np.max(np.abs(w[:, 1, :2] - w[:, 0, :2]), axis=1)
+    """max(|dx|, |dy|) of (S, 2, K) clip-space lines in window space, measured as Mesa
+    measures it: on float32 window positions from float32 clip coordinates, 1/w, and
+    ndc * (w/2) + (x + w/2) rounded once (a fused multiply-add).  The counter advances by
+    the ceiling of it, so a 45-degree segment whose exact length is a whole number of
+    pixels advances by one more or less as that last rounding goes."""
+    clip = np.asarray(lines[:, :, :4], np.float32)
+    vx, vy, vw, vh = (float(v) for v in viewport)
+    scale = np.array([vw / 2, vh / 2], np.float32).astype(np.float64)
+    translate = np.array([vx + vw / 2, vy + vh / 2], np.float32).astype(np.float64)
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+        oow = np.float32(1.0) / clip[..., 3:4]
+        ndc = (clip[..., :2] * oow).astype(np.float32)
+        w = (ndc.astype(np.float64) * scale + translate).astype(np.float32)
+    return np.max(np.abs(w[:, 1] - w[:, 0]), axis=1)
 
 
 def stipple_keeps(counter: np.ndarray, exits: np.ndarray, factor: int, pattern: int) -> np.ndarray:
