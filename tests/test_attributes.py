@@ -30,7 +30,7 @@ def test_lighting_bit(gl):
     glPopAttrib()
     assert glIsEnabled(GL_LIGHTING) and not glIsEnabled(GL_LIGHT1)
     assert np.allclose(glGetLightfv(GL_LIGHT1, GL_DIFFUSE), (0.5, 0.5, 0.5, 1))
-    assert glGetMaterialfv(GL_FRONT, GL_SHININESS)[0] == 0.0
+    assert glGetMaterialfv(GL_FRONT, GL_SHININESS) == 0.0
     assert glGetIntegerv(GL_SHADE_MODEL) == GL_SMOOTH
     assert not glGetBooleanv(GL_LIGHT_MODEL_TWO_SIDE)
     assert glGetIntegerv(GL_DEPTH_FUNC) == GL_GREATER

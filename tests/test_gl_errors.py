@@ -50,7 +50,7 @@ def test_light_range_errors_leave_state(gl, pname, value):
 def test_spot_cutoff_accepts_its_range_and_180(gl, value):
     glLightf(GL_LIGHT1, GL_SPOT_CUTOFF, value)
     assert glGetError() == GL_NO_ERROR
-    assert glGetLightfv(GL_LIGHT1, GL_SPOT_CUTOFF)[0] == value
+    assert glGetLightfv(GL_LIGHT1, GL_SPOT_CUTOFF) == value
 
 
 def test_shininess_range(gl):
@@ -58,7 +58,7 @@ def test_shininess_range(gl):
     for bad in (-1.0, 128.01):
         glMaterialf(GL_FRONT, GL_SHININESS, bad)
         assert_error(GL_INVALID_VALUE)
-    assert glGetMaterialfv(GL_FRONT, GL_SHININESS)[0] == 20.0
+    assert glGetMaterialfv(GL_FRONT, GL_SHININESS) == 20.0
     glMaterialf(GL_FRONT, GL_SHININESS, 128.0)
     assert glGetError() == GL_NO_ERROR
 
@@ -207,9 +207,9 @@ def test_defaults_match_table_7_1(gl):
     assert np.array_equal(glGetLightfv(GL_LIGHT3, GL_AMBIENT), (0, 0, 0, 1))
     assert np.array_equal(glGetLightfv(GL_LIGHT5, GL_POSITION), (0, 0, 1, 0))
     assert np.array_equal(glGetLightfv(GL_LIGHT5, GL_SPOT_DIRECTION), (0, 0, -1))
-    assert glGetLightfv(GL_LIGHT5, GL_SPOT_CUTOFF)[0] == 180
-    assert glGetLightfv(GL_LIGHT5, GL_SPOT_EXPONENT)[0] == 0
-    assert glGetLightfv(GL_LIGHT5, GL_CONSTANT_ATTENUATION)[0] == 1
+    assert glGetLightfv(GL_LIGHT5, GL_SPOT_CUTOFF) == 180
+    assert glGetLightfv(GL_LIGHT5, GL_SPOT_EXPONENT) == 0
+    assert glGetLightfv(GL_LIGHT5, GL_CONSTANT_ATTENUATION) == 1
     assert np.allclose(glGetMaterialfv(GL_BACK, GL_AMBIENT), (0.2, 0.2, 0.2, 1))
     assert np.allclose(glGetMaterialfv(GL_BACK, GL_DIFFUSE), (0.8, 0.8, 0.8, 1))
     assert np.array_equal(glGetMaterialfv(GL_FRONT, GL_SPECULAR), (0, 0, 0, 1))

@@ -419,3 +419,43 @@ def test_reason_lookup():
     assert absent.reason_for("glMultiTexCoord2fv") is None and absent.reason_for("glTexImage3D") is None
     assert absent.reason_for("glutAddMenuEntry") is None and absent.reason_for("glColor3b") is None
     assert absent.query_reason("GL_MAP1_VERTEX_3") is None and absent.query_reason("GL_FOG_HINT") is None
+
+
+QUERIES = [("glGetLightfv", "GL_LIGHT0", "GL_SPOT_CUTOFF"), ("glGetLightfv", "GL_LIGHT0", "GL_SPOT_EXPONENT"),
+           ("glGetLightfv", "GL_LIGHT0", "GL_CONSTANT_ATTENUATION"), ("glGetLightfv", "GL_LIGHT0", "GL_DIFFUSE"),
+           ("glGetLightfv", "GL_LIGHT0", "GL_SPOT_DIRECTION"), ("glGetLightiv", "GL_LIGHT0", "GL_SPOT_CUTOFF"),
+           ("glGetMaterialfv", "GL_FRONT", "GL_SHININESS"), ("glGetMaterialfv", "GL_FRONT", "GL_AMBIENT"),
+           ("glGetMaterialiv", "GL_FRONT", "GL_SHININESS")]
+
+
+@pytest.mark.parametrize("query", QUERIES, ids=["-".join(q[::2]) for q in QUERIES])
+def test_light_and_material_queries_return_what_pyopengl_returns(query):
+    """A single value comes back as a scalar (PyOpenGL's programs print it with %f or add
+    to it), several as an array, with Mesa's values."""
+    import oracles
+
+    oracles.need("legacy")
+    from glfixed.contexts.compat import create_compat_context
+
+    import glfixed.gl as ours
+
+    function, target, pname = query
+
+    def ask(gl):
+        return getattr(gl, function)(getattr(gl, target), getattr(gl, pname))
+
+    mesa = create_compat_context(4, 4)
+    try:
+        with mesa.current():
+            from OpenGL import GL
+
+            expected = ask(GL)
+    finally:
+        mesa.release()
+    ctx = glfixed.create_context(4, 4, backend="cpu")
+    try:
+        got = ask(ours)
+    finally:
+        ctx.release()
+    assert np.ndim(got) == np.ndim(expected)
+    np.testing.assert_allclose(np.asarray(got, np.float64), np.asarray(expected, np.float64))

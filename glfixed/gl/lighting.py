@@ -42,8 +42,13 @@ glLightfv.__doc__ = "Set a light parameter; POSITION and SPOT_DIRECTION go to ey
 
 
 @outside_begin_end
-def glGetLightfv(light: int, pname: int) -> np.ndarray:
-    return np.array(tracker().lighting.get_light(light, pname), dtype=np.float32)
+def glGetLightfv(light: int, pname: int) -> np.ndarray | np.float32:
+    """The parameter's values; a single value (GL_SPOT_CUTOFF ...) as a scalar, as PyOpenGL returns it."""
+    return _single_as_scalar(np.array(tracker().lighting.get_light(light, pname), dtype=np.float32))
+
+
+def _single_as_scalar(values: np.ndarray | None):
+    return values[0] if values is not None and values.size == 1 else values
 
 
 def _to_ints(pname: int, values: np.ndarray | None) -> np.ndarray | None:
@@ -101,9 +106,11 @@ glMateriali = glMaterialf
 
 
 @outside_begin_end
-def glGetMaterialfv(face: int, pname: int) -> np.ndarray:
+def glGetMaterialfv(face: int, pname: int) -> np.ndarray | np.float32:
+    """The parameter's values; GL_SHININESS as a scalar, as PyOpenGL returns it."""
     t = tracker()
-    return np.array(t.lighting.get_material(face, pname, t.tracked_material(), t.current_color), dtype=np.float32)
+    return _single_as_scalar(np.array(t.lighting.get_material(face, pname, t.tracked_material(), t.current_color),
+                                      dtype=np.float32))
 
 
 def glGetMaterialiv(face: int, pname: int) -> np.ndarray | None:
