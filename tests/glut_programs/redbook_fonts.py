@@ -1,6 +1,6 @@
 # frames: 2
 # keys: <NONE>s
-"""Red Book examples 8-1 (drawf.c), 8-2 (font.c, rasterfont) and 14-? stroke text in
+"""Red Book examples 8-1 (drawf.c), 8-2 (font.c, rasterfont) and GLUT stroke text in
 PyOpenGL: an 'F' bitmap drawn three times with glBitmap advancing the raster position,
 a font of display lists built from glBitmap glyphs (glGenLists(128), glListBase, glCallLists
 of bytes), and 's' adds a GLUT stroke-font caption scaled and rotated, in two fonts."""

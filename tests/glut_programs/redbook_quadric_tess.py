@@ -1,7 +1,7 @@
 # frames: 2
 # keys: <NONE>t
 # xfail: 1 -- the self-intersecting star: libGLU's sweep splits edges at each intersection in turn, so later combine callbacks mix earlier combined vertices and its triangles differ; glfixed's tessellator intersects the original edges (same outline, colours up to 11 LSB apart; README, Known limits)
-"""Red Book examples 11-? (quadric.c) and 11-1 (tess.c) in PyOpenGL: four quadrics in
+"""The Red Book's quadric.c and tess.c in PyOpenGL: four quadrics in
 display lists with gluQuadricDrawStyle(GLU_FILL/GLU_LINE/GLU_SILHOUETTE/GLU_POINT),
 gluQuadricNormals(GLU_FLAT/GLU_SMOOTH), gluQuadricOrientation and an error callback;
 't' switches to tess.c: a rectangle with a triangular hole and a self-intersecting star

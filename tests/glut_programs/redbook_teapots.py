@@ -1,5 +1,5 @@
 # frames: 1
-"""Red Book example 5-? (teapots.c) in PyOpenGL: teapots of twelve of the book's
+"""The Red Book's teapots.c in PyOpenGL: teapots of twelve of the book's
 materials (emerald ... gold, plastics and rubbers), each set with glMaterialfv from a
 tuple and glMaterialf for shininess * 128, lit by one light with a local viewer and
 front-and-back lighting off, in display lists."""
