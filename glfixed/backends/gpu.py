@@ -426,7 +426,7 @@ class GpuBackend:
         self._bound_block: moderngl.Buffer | None = None
         # uncached vertex data streams through one buffer pair, orphaned before each write
         self._stream: tuple[moderngl.Buffer, moderngl.Buffer, dict] | None = None
-        self._raster_state: RenderState | None = None
+        self._raster_applied: RenderState | None = None
         self._textures: dict[int, tuple[int, moderngl.Texture]] = {}
         self._samplers: dict[tuple, moderngl.Sampler] = {}
         self._raw_textures: gpu_units.TextureGL | None = None
@@ -441,6 +441,17 @@ class GpuBackend:
                       "runs": 0}
         self._pixels = PixelRects(self)
         self._pixel_programs: dict[tuple[RenderState, int], _Program] = {}
+
+    @property
+    def _raster_state(self) -> RenderState | None:
+        """The (base) state :meth:`_apply_raster` last set; None: set all of it again."""
+        return self._raster_applied
+
+    @_raster_state.setter
+    def _raster_state(self, state: RenderState | None) -> None:
+        self._raster_applied = state
+        if state is None:  # what set the GL state behind our back may have set the raw state too
+            self._framebuffer.forget()
 
     # -- framebuffer ---------------------------------------------------------
 
@@ -538,7 +549,9 @@ class GpuBackend:
 
     def _apply_raster(self, state: RenderState) -> None:
         state = state.base or state  # materials and light colours are no raster state
-        if self._raster_state is not None and self._raster_state == state:
+        if self._raster_applied is state:
+            if self._framebuffer.touched:  # a clear or a read set some of it
+                self._framebuffer.apply(state)
             return
         ctx = self.ctx
         flags = 0
@@ -562,7 +575,7 @@ class GpuBackend:
         ctx.line_width = float(state.line_width)
         self._framebuffer.apply(state)
         self._apply_clip_and_offset(state)
-        self._raster_state = state
+        self._raster_applied = state
 
     def _apply_clip_and_offset(self, state: RenderState) -> None:
         """GL_CLIP_DISTANCEi for the enabled user clip planes, and polygon offset for
@@ -704,8 +717,7 @@ class GpuBackend:
     # -- commands ------------------------------------------------------------
 
     def _clear(self, c: Clear) -> None:
-        self._framebuffer.clear(c)
-        self._raster_state = None  # the clear set masks and the scissor of its own
+        self._framebuffer.clear(c)  # the masks and scissor it sets, the next draw sets again
 
     def _draw(self, draw: Draw) -> None:
         if len(draw.indices) == 0:
@@ -835,14 +847,18 @@ class GpuBackend:
             if cached is not None:
                 cached[1].release()
         self.fbo.use()
-        self._raster_state = None  # someone else may have used the context
-        self._clip_distances = None
-        self._bound_block = None
+        if self.owns_context:  # no one else draws here: only fbo.use() set state of its own
+            self._framebuffer.rebound()
+        else:  # someone else may have used the context
+            self._raster_state = None
+            self._clip_distances = None
+            self._bound_block = None
         for command in runs.batches(frame.commands):
             if isinstance(command, Clear):
                 self._clear(command)
                 if command.accum is not None:
                     self._accum_buffer().clear(command.accum)
+                    self._raster_state = None  # moderngl's clear of its framebuffer
             elif isinstance(command, list):
                 self._draw_run(command)
             elif isinstance(command, Accum):

@@ -18,6 +18,14 @@ The colour mask, scissor, stencil, logic op, GL_MULTISAMPLE and the multisample 
 operations (alpha-to-coverage, alpha-to-one, glSampleCoverage) are set before every
 draw whose state changed (:meth:`GpuFramebuffer.apply`), after moderngl's own
 state (moderngl resets draw buffers and colour masks when it binds a framebuffer).
+A shadow of what was last set skips the calls that would set a value again (a clear
+sets some of the same state; :meth:`GpuFramebuffer.forget` drops the shadow when
+someone else may have set any of it).
+
+While nothing has written the stencil buffer since it was cleared to 0 (or the
+framebuffer has no stencil bits to keep), a clear of the depth buffer clears the
+stencil buffer too, to the 0 it holds: llvmpipe clears a whole packed depth-stencil
+buffer at once, where clearing its depth alone reads and writes every pixel.
 """
 
 from __future__ import annotations
@@ -29,7 +37,7 @@ import moderngl
 import numpy as np
 
 from glfixed.errors import ContextError
-from glfixed.frame import BACK, FRONT, Clear, FramebufferConfig, RenderState, StencilFace
+from glfixed.frame import BACK, FRONT, Clear, FramebufferConfig, RenderState
 
 # GL enums used here (GL 4.5 core values)
 _FRAMEBUFFER, _READ_FRAMEBUFFER, _DRAW_FRAMEBUFFER, _RENDERBUFFER = 0x8D40, 0x8CA8, 0x8CA9, 0x8D41
@@ -44,6 +52,15 @@ _SCISSOR_TEST, _STENCIL_TEST, _COLOR_LOGIC_OP, _MULTISAMPLE = 0x0C11, 0x0B90, 0x
 _SAMPLE_ALPHA_TO_COVERAGE, _SAMPLE_ALPHA_TO_ONE, _SAMPLE_COVERAGE = 0x809E, 0x809F, 0x80A0
 _FRONT_FACE, _BACK_FACE = 0x0404, 0x0405
 _PACK_ALIGNMENT = 0x0D05
+#: the capabilities the shadow tracks
+_CAPS = (_SCISSOR_TEST, _STENCIL_TEST, _COLOR_LOGIC_OP, _MULTISAMPLE, _SAMPLE_ALPHA_TO_COVERAGE,
+         _SAMPLE_ALPHA_TO_ONE, _SAMPLE_COVERAGE)
+# the shadow's keys of the other state (capabilities are keyed by their enums)
+_DRAW_BUFFERS, _COLOR_MASK, _DEPTH_MASK, _DEPTH_RANGE, _SCISSOR_BOX = "draw", "colour mask", "depth mask", "range", "box"
+_STENCIL_FUNC, _STENCIL_OP, _STENCIL_MASK, _LOGIC_OP, _COVERAGE = "func", "op", "mask", "logic", "coverage"
+_CLEAR_COLOR, _CLEAR_DEPTH, _CLEAR_STENCIL = "clear colour", "clear depth", "clear stencil"
+#: what moderngl's Framebuffer.use() sets
+_BINDING_STATE = (_DRAW_BUFFERS, _SCISSOR_TEST, _SCISSOR_BOX, _COLOR_MASK, _DEPTH_MASK)
 
 _u, _i, _f, _d, _b = ctypes.c_uint, ctypes.c_int, ctypes.c_float, ctypes.c_double, ctypes.c_ubyte
 _SIGNATURES: dict[str, tuple[Any, tuple]] = {
@@ -153,6 +170,15 @@ class GpuFramebuffer:
         self.external = external
         self._storage: _Storage | None = None
         self._resolve: _Storage | None = None
+        #: what was last set through :meth:`_set` / :meth:`_cap` (key -> arguments)
+        self._shadow: dict[object, object] = {}
+        self._state_calls: dict[RenderState, tuple] = {}  # a state's calls, for :meth:`apply`
+        #: set when state :meth:`apply` sets may have changed since it last ran
+        self.touched = True
+        #: the stencil buffer holds 0 everywhere (or has no bits to keep): see the module's doc
+        self._zero_stencil = False
+        gl = self.gl
+        self._togglers = {cap: _toggler(gl, cap) for cap in _CAPS}
         if external is not None:
             self.fbo = external
             return
@@ -161,6 +187,43 @@ class GpuFramebuffer:
             self._resolve = _Storage(self.gl, config, self.width, self.height, 0)
         self.fbo = ctx.detect_framebuffer(self._storage.glo)
         self._resolve_fbo = ctx.detect_framebuffer(self._resolve.glo) if self._resolve else None
+        if config.depth_bits != 32 and (config.depth_bits or config.stencil_bits):
+            # a packed depth-stencil buffer: its stencil starts at 0
+            gl = self.gl
+            gl.glBindFramebuffer(_FRAMEBUFFER, self._storage.glo)
+            gl.glDisable(_SCISSOR_TEST)
+            gl.glStencilMaskSeparate(_FRONT_FACE, 0xFF)
+            gl.glClearStencil(0)
+            gl.glClear(_STENCIL_BIT)
+            self._zero_stencil = True
+
+    # -- the shadow of the state set here ---------------------------------------------
+    def forget(self) -> None:
+        """Someone else may have set any of the state this framebuffer sets: set it all again."""
+        self._shadow.clear()
+        self.touched = True
+
+    def rebound(self) -> None:
+        """moderngl bound the framebuffer (``fbo.use()``), which sets the draw buffers, the
+        scissor test and box, the colour and depth masks of its own."""
+        for key in _BINDING_STATE:
+            self._shadow.pop(key, None)
+        self.touched = True
+
+    def stencil_written(self) -> None:
+        """Something other than a draw through :meth:`apply` wrote the stencil buffer
+        (a stencil pixel rectangle): it may hold other values than 0 now."""
+        self._zero_stencil = False
+
+    def _set(self, key: object, fn, *args) -> None:
+        """``fn(*args)`` unless the last call for ``key`` had the same arguments."""
+        if self._shadow.get(key) != args:
+            fn(*args)
+            self._shadow[key] = args
+
+    def _cap(self, cap: int, on: bool) -> None:
+        """glEnable / glDisable ``cap`` (the shadow keeps ``(on,)`` under the enum)."""
+        self._set(cap, self._togglers[cap], bool(on))
 
     # -- state -----------------------------------------------------------------------
     def _draw_buffers(self, buffers: tuple[int, ...] | None) -> None:
@@ -168,8 +231,10 @@ class GpuFramebuffer:
             return
         if buffers is None:
             buffers = (self.config.default_buffer,)
-        attachments = [self._attachment(b) for b in buffers] or [_NONE]
-        self.gl.glDrawBuffers(len(attachments), _uints(attachments))
+        if self._shadow.get(_DRAW_BUFFERS) != buffers:
+            attachments = [self._attachment(b) for b in buffers] or [_NONE]
+            self.gl.glDrawBuffers(len(attachments), _uints(attachments))
+            self._shadow[_DRAW_BUFFERS] = buffers
 
     def _attachment(self, buffer: int) -> int:
         return _COLOR_ATTACHMENT0 + self.config.color_buffers.index(buffer)
@@ -177,28 +242,56 @@ class GpuFramebuffer:
     def apply(self, state: RenderState) -> None:
         """Set the state of ``state`` that moderngl does not set: per-fragment operations,
         draw buffers and the depth range (the viewport transform's z)."""
-        gl = self.gl
+        calls = self._state_calls.get(state)
+        if calls is None:
+            calls = self._calls(state)
+            if len(self._state_calls) > 64:
+                self._state_calls.clear()
+            self._state_calls[state] = calls
         self._draw_buffers(state.draw_buffers)
-        gl.glColorMask(*(int(bool(c)) for c in state.color_mask))
-        gl.glDepthMask(int(bool(state.depth_mask)))
-        gl.glDepthRange(*(float(v) for v in state.depth_range))
-        _toggle(gl, _SCISSOR_TEST, state.scissor_test)
+        shadow = self._shadow
+        for key, fn, args in calls:
+            if shadow.get(key) != args:
+                fn(*args)
+                shadow[key] = args
+        if state.stencil_test:
+            self._zero_stencil = False  # the draw may write the stencil buffer
+        self.touched = False
+
+    def _calls(self, state: RenderState) -> tuple:
+        """(shadow key, GL function, arguments) of everything :meth:`apply` sets for ``state``."""
+        gl = self.gl
+        calls = [
+            (_COLOR_MASK, gl.glColorMask, tuple(int(bool(c)) for c in state.color_mask)),
+            (_DEPTH_MASK, gl.glDepthMask, (int(bool(state.depth_mask)),)),
+            (_DEPTH_RANGE, gl.glDepthRange, tuple(float(v) for v in state.depth_range)),
+        ]
+
+        def cap(c: int, on: bool) -> None:
+            calls.append((c, self._togglers[c], (bool(on),)))
+
+        cap(_SCISSOR_TEST, state.scissor_test)
         if state.scissor_test:
-            gl.glScissor(*(int(v) for v in state.scissor_box))
-        _toggle(gl, _STENCIL_TEST, state.stencil_test)
+            calls.append((_SCISSOR_BOX, gl.glScissor, tuple(int(v) for v in state.scissor_box)))
+        cap(_STENCIL_TEST, state.stencil_test)
         if state.stencil_test:
             for face, s in ((_FRONT_FACE, state.stencil_front), (_BACK_FACE, state.stencil_back)):
-                _stencil_face(gl, face, s)
-        _toggle(gl, _COLOR_LOGIC_OP, state.logic_op is not None)
+                calls.append(((_STENCIL_FUNC, face), gl.glStencilFuncSeparate,
+                              (face, s.func, s.ref, s.value_mask & 0xFFFFFFFF)))
+                calls.append(((_STENCIL_OP, face), gl.glStencilOpSeparate, (face, s.fail, s.depth_fail, s.depth_pass)))
+                calls.append(((_STENCIL_MASK, face), gl.glStencilMaskSeparate, (face, s.writemask & 0xFFFFFFFF)))
+        cap(_COLOR_LOGIC_OP, state.logic_op is not None)
         if state.logic_op is not None:
-            gl.glLogicOp(state.logic_op)
-        _toggle(gl, _MULTISAMPLE, state.multisample)
+            calls.append((_LOGIC_OP, gl.glLogicOp, (state.logic_op,)))
+        cap(_MULTISAMPLE, state.multisample)
         # the multisample fragment operations (the state says False where none is in effect)
-        _toggle(gl, _SAMPLE_ALPHA_TO_COVERAGE, state.sample_alpha_to_coverage)
-        _toggle(gl, _SAMPLE_ALPHA_TO_ONE, state.sample_alpha_to_one)
-        _toggle(gl, _SAMPLE_COVERAGE, state.sample_coverage)
+        cap(_SAMPLE_ALPHA_TO_COVERAGE, state.sample_alpha_to_coverage)
+        cap(_SAMPLE_ALPHA_TO_ONE, state.sample_alpha_to_one)
+        cap(_SAMPLE_COVERAGE, state.sample_coverage)
         if state.sample_coverage:
-            gl.glSampleCoverage(float(state.sample_coverage_value), int(bool(state.sample_coverage_invert)))
+            calls.append((_COVERAGE, gl.glSampleCoverage,
+                          (float(state.sample_coverage_value), int(bool(state.sample_coverage_invert)))))
+        return tuple(calls)
 
     # -- commands --------------------------------------------------------------------
     def clear(self, c: Clear) -> None:
@@ -208,25 +301,31 @@ class GpuFramebuffer:
         gl.glBindFramebuffer(_FRAMEBUFFER, self.fbo.glo)
         self._draw_buffers(c.draw_buffers)
         for cap in (_COLOR_LOGIC_OP, _SAMPLE_ALPHA_TO_COVERAGE, _SAMPLE_ALPHA_TO_ONE, _SAMPLE_COVERAGE):
-            gl.glDisable(cap)
-        _toggle(gl, _SCISSOR_TEST, c.scissor is not None)
+            self._cap(cap, False)
+        self._cap(_SCISSOR_TEST, c.scissor is not None)
         if c.scissor is not None:
-            gl.glScissor(*(int(v) for v in c.scissor))
+            self._set(_SCISSOR_BOX, gl.glScissor, *(int(v) for v in c.scissor))
         bits = 0
         if c.color is not None:
-            gl.glColorMask(*(int(bool(m)) for m in c.color_mask))
-            gl.glClearColor(*(min(max(float(x), 0.0), 1.0) for x in c.color))
+            self._set(_COLOR_MASK, gl.glColorMask, *(int(bool(m)) for m in c.color_mask))
+            self._set(_CLEAR_COLOR, gl.glClearColor, *(min(max(float(x), 0.0), 1.0) for x in c.color))
             bits |= _COLOR_BIT
         if c.depth is not None:
-            gl.glDepthMask(1)
-            gl.glClearDepth(min(max(float(c.depth), 0.0), 1.0))
+            self._set(_DEPTH_MASK, gl.glDepthMask, 1)
+            self._set(_CLEAR_DEPTH, gl.glClearDepth, min(max(float(c.depth), 0.0), 1.0))
             bits |= _DEPTH_BIT
-        if c.stencil is not None:
-            gl.glStencilMaskSeparate(_FRONT_FACE, c.stencil_mask)
-            gl.glClearStencil(int(c.stencil))
+        stencil, mask = c.stencil, c.stencil_mask
+        if stencil is None and c.depth is not None and self._zero_stencil:
+            stencil, mask = 0, 0xFF  # the 0 it holds: one clear of the packed buffer
+        if stencil is not None:
+            self._set((_STENCIL_MASK, _FRONT_FACE), gl.glStencilMaskSeparate, _FRONT_FACE, mask)
+            self._set(_CLEAR_STENCIL, gl.glClearStencil, int(stencil))
             bits |= _STENCIL_BIT
+            if int(stencil) & mask:
+                self._zero_stencil = False
         if bits:
             gl.glClear(bits)
+        self.touched = True
 
     def swap(self) -> None:
         """The back attachment's colour onto the front attachment."""
@@ -237,12 +336,13 @@ class GpuFramebuffer:
         gl.glBindFramebuffer(_READ_FRAMEBUFFER, glo)
         gl.glBindFramebuffer(_DRAW_FRAMEBUFFER, glo)
         gl.glReadBuffer(self._attachment(BACK))
-        gl.glDrawBuffers(1, _uints([self._attachment(FRONT)]))
-        gl.glDisable(_SCISSOR_TEST)
-        gl.glColorMask(1, 1, 1, 1)
+        self._draw_buffers((FRONT,))
+        self._cap(_SCISSOR_TEST, False)
+        self._set(_COLOR_MASK, gl.glColorMask, 1, 1, 1, 1)
         w, h = self.width, self.height
         gl.glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, _COLOR_BIT, _NEAREST)
         gl.glBindFramebuffer(_FRAMEBUFFER, glo)
+        self.touched = True
 
     # -- reading ---------------------------------------------------------------------
     def _source(self, buffer: int | None, bits: int) -> int:
@@ -259,11 +359,12 @@ class GpuFramebuffer:
         gl.glBindFramebuffer(_READ_FRAMEBUFFER, glo)
         gl.glBindFramebuffer(_DRAW_FRAMEBUFFER, self._resolve.glo)
         if buffer is not None:
-            gl.glDrawBuffers(1, _uints([self._attachment(buffer)]))
-        gl.glDisable(_SCISSOR_TEST)
-        gl.glColorMask(1, 1, 1, 1)
-        gl.glDepthMask(1)
-        gl.glStencilMaskSeparate(_FRONT_FACE, 0xFF)
+            gl.glDrawBuffers(1, _uints([self._attachment(buffer)]))  # the resolve twin's own
+        self._cap(_SCISSOR_TEST, False)
+        self._set(_COLOR_MASK, gl.glColorMask, 1, 1, 1, 1)
+        self._set(_DEPTH_MASK, gl.glDepthMask, 1)
+        self._set((_STENCIL_MASK, _FRONT_FACE), gl.glStencilMaskSeparate, _FRONT_FACE, 0xFF)
+        self.touched = True
         w, h = self.width, self.height
         gl.glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, bits, _NEAREST)
         gl.glBindFramebuffer(_READ_FRAMEBUFFER, self._resolve.glo)
@@ -325,11 +426,8 @@ class GpuFramebuffer:
         self._storage = self._resolve = None
 
 
-def _toggle(gl: RawGL, cap: int, on: bool) -> None:
-    (gl.glEnable if on else gl.glDisable)(cap)
-
-
-def _stencil_face(gl: RawGL, face: int, s: StencilFace) -> None:
-    gl.glStencilFuncSeparate(face, s.func, s.ref, s.value_mask & 0xFFFFFFFF)
-    gl.glStencilOpSeparate(face, s.fail, s.depth_fail, s.depth_pass)
-    gl.glStencilMaskSeparate(face, s.writemask & 0xFFFFFFFF)
+def _toggler(gl: RawGL, cap: int):
+    """A function of ``on`` that enables or disables ``cap``."""
+    def toggle(on: bool) -> None:
+        (gl.glEnable if on else gl.glDisable)(cap)
+    return toggle

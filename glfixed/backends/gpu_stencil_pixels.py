@@ -95,6 +95,7 @@ class StencilPixels:
         program, vao, vbo = self._prepare()
         ctx, gl = b.ctx, b._framebuffer.gl
         b._raster_state = None  # everything set here is set again by the next draw
+        b._framebuffer.stencil_written()
         ctx.enable_only(0)
         ctx.polygon_offset = (0.0, 0.0)
         b._set_clip_distances(0)
