@@ -63,6 +63,9 @@
 #ifndef PIXEL_RECT
 #define PIXEL_RECT 0
 #endif
+#ifndef DRAW_POINTS
+#define DRAW_POINTS 0             // 1: the variant that draws GL_POINTS (snapped to GL's centres)
+#endif
 
 #if FLAT && !LIT_PER_FRAGMENT
 #define SHADE flat
@@ -87,7 +90,7 @@ uniform mat4 u_mvp;
 uniform mat4 u_modelview;
 uniform mat3 u_normal_matrix;   // inverse-transpose of the modelview 3x3 (x rescale)
 uniform mat4 u_texture_matrix;
-uniform float u_point_size;  // > 0 only in GL_POINTS draws: the rasterized (whole) size
+uniform float u_point_size;  // > 0 only in GL_POINTS draws (DRAW_POINTS): the rasterized (whole) size
 uniform vec4 u_viewport;     // GL's (x, y, width, height)
 
 // GL 2.1 section 3.4: a non-antialiased point of odd width is centred on
@@ -165,9 +168,9 @@ void main() {
     n = safe_normalize(n);
 #endif
     gl_Position = u_mvp * in_position;
-    if (u_point_size > 0.0) {
-        gl_Position = snap_point(gl_Position);
-    }
+#if DRAW_POINTS
+    gl_Position = snap_point(gl_Position);
+#endif
 
 #if LIT_PER_FRAGMENT
     v_eye = eye;

@@ -414,7 +414,7 @@ class GpuBackend:
         self._external = framebuffer
         self.fbo = self._make_fbo()
         self._programs: dict[tuple, _Program] = {}
-        self._key_state: tuple[RenderState, _Program] | None = None  # last lookup
+        self._key_state: tuple[RenderState, int, _Program] | None = None  # last lookup
         # FixedState blocks by content, each in a buffer of its own: llvmpipe waits for
         # every queued draw before it lets a bound uniform buffer be rewritten, so a
         # changed state binds another buffer instead (and a recurring one is never
@@ -473,12 +473,16 @@ class GpuBackend:
 
     # -- programs and state --------------------------------------------------
 
-    def program_for(self, state: RenderState) -> _Program:
-        """The cached program variant for ``state`` (compiled on first use)."""
+    def program_for(self, state: RenderState, kind: int = TRIANGLES) -> _Program:
+        """The cached program variant for ``state`` drawing primitives of ``kind``
+        (compiled on first use; points have a variant of their own)."""
         state = state.base or state  # materials and light colours change no #define
-        if self._key_state is not None and self._key_state[0] == state:
-            return self._key_state[1]
+        last = self._key_state
+        if last is not None and last[0] is state and last[1] == kind:
+            return last[2]
         key = program_key(state)
+        if kind == POINTS:
+            key = (*key, ("DRAW_POINTS", True))
         prog = self._programs.get(key)
         if prog is None:
             prog = _Program(self.ctx, dict(key))
@@ -487,7 +491,7 @@ class GpuBackend:
                     f"{BLOCK_NAME} is {prog.block_size} bytes in GLSL but {BLOCK_SIZE} in gpu.py")
             self._programs[key] = prog
             self.stats["programs_built"] += 1
-        self._key_state = (state, prog)
+        self._key_state = (state, kind, prog)
         return prog
 
     def pixel_program(self, state: RenderState, kind_code: int) -> _Program:
@@ -726,7 +730,7 @@ class GpuBackend:
             self._draw_through_stage(draw)
             return
         state = draw.state
-        prog = self.program_for(state)
+        prog = self.program_for(state, draw.vertices_per_primitive)
         self._apply_raster(state)
         self._bind_program(prog, draw, draw.vertices_per_primitive)
         self._vao(self._mesh(draw), prog).render(_MODES[draw.vertices_per_primitive], vertices=len(draw.indices))
@@ -805,7 +809,7 @@ class GpuBackend:
                 self._draw(draw)
             return
         state = first.state
-        prog = self.program_for(state)
+        prog = self.program_for(state, first.vertices_per_primitive)
         self._apply_raster(state)
         u = prog.uniforms
         modelviews = np.array([d.modelview for d in batch], dtype=np.float64)
