@@ -122,7 +122,20 @@ struct Light {
     vec4 prod_specular[2];  // s_cm * s_cli
 };
 
+// The fragment stage of a variant that reads no number of the state (lit per vertex or
+// unlit, untextured, no fog, no alpha test) has no block: a std140 block counts as used
+// by every stage that declares it, and llvmpipe copies each block a fragment stage has
+// into the scene at every draw that binds another.  The members are then plain globals
+// that only uncalled functions name.
+#if defined FRAGMENT_SHADER && !(LIGHTING && PER_FRAGMENT) && !TEXTURE && !BUMP && !FOG && !ALPHA_FUNC
+#define STATE_BLOCK 0
+#else
+#define STATE_BLOCK 1
+#endif
+
+#if STATE_BLOCK
 layout(std140) uniform FixedState {
+#endif
     Material materials[2];  // [0] front, [1] back
     vec4 scene_ambient;     // a_cs
     vec4 env_color[8];      // GL_TEXTURE_ENV_COLOR of each texture unit
@@ -133,7 +146,9 @@ layout(std140) uniform FixedState {
     Light lights[8];        // the enabled lights, packed in index order
     vec4 fog_params;        // x: -1/(end-start), y: end/(end-start), z: density/ln 2, w: density/sqrt(ln 2)
     vec4 fog_color;         // C_f, clamped to [0, 1]
+#if STATE_BLOCK
 };
+#endif
 
 // x^e with GL's conventions: x^0 = 1 (even for x = 0), 0 for x <= 0 otherwise.
 // GLSL leaves pow(0, 0) and pow(x < 0, y) undefined.
