@@ -146,6 +146,7 @@ layout(std140) uniform FixedState {
     Light lights[8];        // the enabled lights, packed in index order
     vec4 fog_params;        // x: -1/(end-start), y: end/(end-start), z: density/ln 2, w: density/sqrt(ln 2)
     vec4 fog_color;         // C_f, clamped to [0, 1]
+    vec4 ambient_sum[2];    // sum of a_cm a_cli over the lights without spotlight or attenuation
 #if STATE_BLOCK
 };
 #endif

@@ -47,6 +47,16 @@
 #define CM_BACK_SPECULAR 0
 #endif
 
+// Lit per fragment, the ambient terms a_cm a_cli of the lights with att_i spot_i = 1
+// (no spotlight, no attenuation) come summed from the CPU (ambient_sum): on llvmpipe each
+// distinct uniform value a fragment stage reads costs more than the arithmetic on it.
+// Not where COLOR_MATERIAL tracks the ambient (the shader forms those products itself).
+#if LIGHTING && PER_FRAGMENT
+#define FOLD_AMBIENT 1
+#else
+#define FOLD_AMBIENT 0
+#endif
+
 // Which material properties the vertex colour replaces (face 0 front, 1 back).
 bool tracks_emission(int f) { return f == 0 ? bool(CM_FRONT_EMISSION) : bool(CM_BACK_EMISSION); }
 bool tracks_ambient(int f) { return f == 0 ? bool(CM_FRONT_AMBIENT) : bool(CM_BACK_AMBIENT); }
@@ -76,7 +86,9 @@ void add_light(int i, bool positional, bool spot, bool attenuated, int f,
         k *= s >= lights[i].spot.w ? safe_pow(s, lights[i].params.x) : 0.0;
     }
 
-    vec3 ambient = tracks_ambient(f) ? vc.rgb * lights[i].ambient.rgb
+    bool folded = bool(FOLD_AMBIENT) && !spot && !attenuated && !tracks_ambient(f);
+    vec3 ambient = folded ? vec3(0.0)
+                 : tracks_ambient(f) ? vc.rgb * lights[i].ambient.rgb
                                      : lights[i].prod_ambient[f].rgb;
     vec3 diffuse = tracks_diffuse(f) ? vc.rgb * lights[i].diffuse.rgb
                                      : lights[i].prod_diffuse[f].rgb;
@@ -113,6 +125,11 @@ void light_model(int f, vec3 n, vec3 P, vec4 vc, out vec4 primary, out vec4 seco
     } else {
         prim = materials[f].base.rgb;
     }
+#if FOLD_AMBIENT
+    if (!tracks_ambient(f)) {
+        prim += ambient_sum[f].rgb;
+    }
+#endif
     vec3 spec = vec3(0.0);
 #if NUM_LIGHTS > 0
     add_light(0, bool(L0_POSITIONAL), bool(L0_SPOT), bool(L0_ATTEN), f, n, P, vc, prim, spec);

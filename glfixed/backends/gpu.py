@@ -56,7 +56,8 @@ _ROW_TEXGEN_EYE = _ROW_TEXGEN_OBJECT + 4 * MAX_TEXTURE_UNITS
 _ROW_LIGHTS = _ROW_TEXGEN_EYE + 4 * MAX_TEXTURE_UNITS
 _ROW_FOG_PARAMS = _ROW_LIGHTS + MAX_LIGHTS * _LIGHT_ROWS
 _ROW_FOG_COLOR = _ROW_FOG_PARAMS + 1
-BLOCK_ROWS = _ROW_FOG_COLOR + 1
+_ROW_AMBIENT_SUM = _ROW_FOG_COLOR + 1  # [front, back]
+BLOCK_ROWS = _ROW_AMBIENT_SUM + 2
 BLOCK_SIZE = BLOCK_ROWS * 16
 
 _DEPTH_FUNCS = {
@@ -197,6 +198,10 @@ def pack_state(state: RenderState) -> bytes:
         # the products a_cm a_cli, d_cm d_cli, s_cm s_cli: (light, property, face, rgba)
         products = light_rows[:, 3:6, None, :] * colours[None, :, 1:4, :].transpose(0, 2, 1, 3)
         light_rows[:, 6:12] = products.reshape(k, 6, 4)
+        # per-fragment variants add these once instead of light by light (shaders/lighting.glsl)
+        plain = [i for i, light in enumerate(enabled) if not light.spot and not light.attenuated]
+        if plain:
+            rows[_ROW_AMBIENT_SUM : _ROW_AMBIENT_SUM + 2] = products[plain, 0].sum(axis=0)
     return rows.astype(np.float32).tobytes()
 
 
