@@ -209,13 +209,23 @@ def pack_state(state: RenderState) -> bytes:
 def _light_rows(light: LightState) -> tuple[tuple[float, ...], ...]:
     """The first six FixedState rows of one light: position (a directional light's
     normalised direction), spot direction and cutoff, attenuation, its three colours."""
-    pos = np.asarray(light.position, dtype=np.float64)
-    position = (*_normalized(pos[:3]), 0.0) if light.directional else tuple(pos)
     return (
-        tuple(float(x) for x in position),
-        (*(float(x) for x in _normalized(light.spot_direction)), math.cos(math.radians(light.spot_cutoff))),
+        *_light_geometry(light.position, light.directional, light.spot_direction, light.spot_cutoff),
         (light.spot_exponent, light.constant_attenuation, light.linear_attenuation, light.quadratic_attenuation),
         tuple(light.ambient), tuple(light.diffuse), tuple(light.specular),
+    )
+
+
+@functools.lru_cache(maxsize=64)
+def _light_geometry(position: tuple[float, ...], directional: bool, spot_direction: tuple[float, ...],
+                    spot_cutoff: float) -> tuple[tuple[float, ...], tuple[float, ...]]:
+    """A light's position row and spot row (kept apart from its colours, which a program
+    may change every frame)."""
+    pos = np.asarray(position, dtype=np.float64)
+    position = (*_normalized(pos[:3]), 0.0) if directional else tuple(pos)
+    return (
+        tuple(float(x) for x in position),
+        (*(float(x) for x in _normalized(spot_direction)), math.cos(math.radians(spot_cutoff))),
     )
 
 

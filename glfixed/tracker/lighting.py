@@ -7,6 +7,7 @@ anything, so an erroneous command leaves the state as it was.
 from __future__ import annotations
 
 import math
+import operator
 from collections.abc import Callable, Sequence
 
 import numpy as np
@@ -29,6 +30,8 @@ _FACE_SIDES = {GL_FRONT: (GL_FRONT,), GL_BACK: (GL_BACK,), GL_FRONT_AND_BACK: (G
 #: the light parameters a LightState holds
 _LIGHT_STATE_PARAMS = (GL_AMBIENT, GL_DIFFUSE, GL_SPECULAR, GL_POSITION, GL_SPOT_DIRECTION, GL_SPOT_EXPONENT,
                        GL_SPOT_CUTOFF, GL_CONSTANT_ATTENUATION, GL_LINEAR_ATTENUATION, GL_QUADRATIC_ATTENUATION)
+#: a light's parameter dict -> its values of _LIGHT_STATE_PARAMS, in that order (one C call)
+_light_state_values = operator.itemgetter(*_LIGHT_STATE_PARAMS)
 
 
 def _values(values: Sequence[float] | float, size: int, scalar: bool, command: str) -> tuple[float, ...]:
@@ -198,7 +201,7 @@ class Lighting:
         """One LightState per light; an unchanged light gives the object it gave before."""
         states = []
         for i, p in enumerate(self.lights):
-            key = (enabled(GL_LIGHT0 + i), *(p[name] for name in _LIGHT_STATE_PARAMS))
+            key = (enabled(GL_LIGHT0 + i), _light_state_values(p))
             state = self._light_states.get(key)
             if state is None:
                 if len(self._light_states) > 64:
