@@ -56,7 +56,8 @@ _ROW_TEXGEN_EYE = _ROW_TEXGEN_OBJECT + 4 * MAX_TEXTURE_UNITS
 _ROW_LIGHTS = _ROW_TEXGEN_EYE + 4 * MAX_TEXTURE_UNITS
 _ROW_FOG_PARAMS = _ROW_LIGHTS + MAX_LIGHTS * _LIGHT_ROWS
 _ROW_FOG_COLOR = _ROW_FOG_PARAMS + 1
-BLOCK_ROWS = _ROW_FOG_COLOR + 1
+_ROW_AMBIENT_SUM = _ROW_FOG_COLOR + 1  # [front, back]
+BLOCK_ROWS = _ROW_AMBIENT_SUM + 2
 BLOCK_SIZE = BLOCK_ROWS * 16
 
 _DEPTH_FUNCS = {
@@ -197,6 +198,10 @@ def pack_state(state: RenderState) -> bytes:
         # the products a_cm a_cli, d_cm d_cli, s_cm s_cli: (light, property, face, rgba)
         products = light_rows[:, 3:6, None, :] * colours[None, :, 1:4, :].transpose(0, 2, 1, 3)
         light_rows[:, 6:12] = products.reshape(k, 6, 4)
+        # per-fragment variants add these once instead of light by light (shaders/lighting.glsl)
+        plain = [i for i, light in enumerate(enabled) if not light.spot and not light.attenuated]
+        if plain:
+            rows[_ROW_AMBIENT_SUM : _ROW_AMBIENT_SUM + 2] = products[plain, 0].sum(axis=0)
     return rows.astype(np.float32).tobytes()
 
 
@@ -204,13 +209,23 @@ def pack_state(state: RenderState) -> bytes:
 def _light_rows(light: LightState) -> tuple[tuple[float, ...], ...]:
     """The first six FixedState rows of one light: position (a directional light's
     normalised direction), spot direction and cutoff, attenuation, its three colours."""
-    pos = np.asarray(light.position, dtype=np.float64)
-    position = (*_normalized(pos[:3]), 0.0) if light.directional else tuple(pos)
     return (
-        tuple(float(x) for x in position),
-        (*(float(x) for x in _normalized(light.spot_direction)), math.cos(math.radians(light.spot_cutoff))),
+        *_light_geometry(light.position, light.directional, light.spot_direction, light.spot_cutoff),
         (light.spot_exponent, light.constant_attenuation, light.linear_attenuation, light.quadratic_attenuation),
         tuple(light.ambient), tuple(light.diffuse), tuple(light.specular),
+    )
+
+
+@functools.lru_cache(maxsize=64)
+def _light_geometry(position: tuple[float, ...], directional: bool, spot_direction: tuple[float, ...],
+                    spot_cutoff: float) -> tuple[tuple[float, ...], tuple[float, ...]]:
+    """A light's position row and spot row (kept apart from its colours, which a program
+    may change every frame)."""
+    pos = np.asarray(position, dtype=np.float64)
+    position = (*_normalized(pos[:3]), 0.0) if directional else tuple(pos)
+    return (
+        tuple(float(x) for x in position),
+        (*(float(x) for x in _normalized(spot_direction)), math.cos(math.radians(spot_cutoff))),
     )
 
 
@@ -414,7 +429,7 @@ class GpuBackend:
         self._external = framebuffer
         self.fbo = self._make_fbo()
         self._programs: dict[tuple, _Program] = {}
-        self._key_state: tuple[RenderState, _Program] | None = None  # last lookup
+        self._key_state: tuple[RenderState, int, _Program] | None = None  # last lookup
         # FixedState blocks by content, each in a buffer of its own: llvmpipe waits for
         # every queued draw before it lets a bound uniform buffer be rewritten, so a
         # changed state binds another buffer instead (and a recurring one is never
@@ -426,7 +441,7 @@ class GpuBackend:
         self._bound_block: moderngl.Buffer | None = None
         # uncached vertex data streams through one buffer pair, orphaned before each write
         self._stream: tuple[moderngl.Buffer, moderngl.Buffer, dict] | None = None
-        self._raster_state: RenderState | None = None
+        self._raster_applied: RenderState | None = None
         self._textures: dict[int, tuple[int, moderngl.Texture]] = {}
         self._samplers: dict[tuple, moderngl.Sampler] = {}
         self._raw_textures: gpu_units.TextureGL | None = None
@@ -441,6 +456,17 @@ class GpuBackend:
                       "runs": 0}
         self._pixels = PixelRects(self)
         self._pixel_programs: dict[tuple[RenderState, int], _Program] = {}
+
+    @property
+    def _raster_state(self) -> RenderState | None:
+        """The (base) state :meth:`_apply_raster` last set; None: set all of it again."""
+        return self._raster_applied
+
+    @_raster_state.setter
+    def _raster_state(self, state: RenderState | None) -> None:
+        self._raster_applied = state
+        if state is None:  # what set the GL state behind our back may have set the raw state too
+            self._framebuffer.forget()
 
     # -- framebuffer ---------------------------------------------------------
 
@@ -462,12 +488,16 @@ class GpuBackend:
 
     # -- programs and state --------------------------------------------------
 
-    def program_for(self, state: RenderState) -> _Program:
-        """The cached program variant for ``state`` (compiled on first use)."""
+    def program_for(self, state: RenderState, kind: int = TRIANGLES) -> _Program:
+        """The cached program variant for ``state`` drawing primitives of ``kind``
+        (compiled on first use; points have a variant of their own)."""
         state = state.base or state  # materials and light colours change no #define
-        if self._key_state is not None and self._key_state[0] == state:
-            return self._key_state[1]
+        last = self._key_state
+        if last is not None and last[0] is state and last[1] == kind:
+            return last[2]
         key = program_key(state)
+        if kind == POINTS:
+            key = (*key, ("DRAW_POINTS", True))
         prog = self._programs.get(key)
         if prog is None:
             prog = _Program(self.ctx, dict(key))
@@ -476,7 +506,7 @@ class GpuBackend:
                     f"{BLOCK_NAME} is {prog.block_size} bytes in GLSL but {BLOCK_SIZE} in gpu.py")
             self._programs[key] = prog
             self.stats["programs_built"] += 1
-        self._key_state = (state, prog)
+        self._key_state = (state, kind, prog)
         return prog
 
     def pixel_program(self, state: RenderState, kind_code: int) -> _Program:
@@ -538,7 +568,9 @@ class GpuBackend:
 
     def _apply_raster(self, state: RenderState) -> None:
         state = state.base or state  # materials and light colours are no raster state
-        if self._raster_state is not None and self._raster_state == state:
+        if self._raster_applied is state:
+            if self._framebuffer.touched:  # a clear or a read set some of it
+                self._framebuffer.apply(state)
             return
         ctx = self.ctx
         flags = 0
@@ -562,7 +594,7 @@ class GpuBackend:
         ctx.line_width = float(state.line_width)
         self._framebuffer.apply(state)
         self._apply_clip_and_offset(state)
-        self._raster_state = state
+        self._raster_applied = state
 
     def _apply_clip_and_offset(self, state: RenderState) -> None:
         """GL_CLIP_DISTANCEi for the enabled user clip planes, and polygon offset for
@@ -704,8 +736,7 @@ class GpuBackend:
     # -- commands ------------------------------------------------------------
 
     def _clear(self, c: Clear) -> None:
-        self._framebuffer.clear(c)
-        self._raster_state = None  # the clear set masks and the scissor of its own
+        self._framebuffer.clear(c)  # the masks and scissor it sets, the next draw sets again
 
     def _draw(self, draw: Draw) -> None:
         if len(draw.indices) == 0:
@@ -714,7 +745,7 @@ class GpuBackend:
             self._draw_through_stage(draw)
             return
         state = draw.state
-        prog = self.program_for(state)
+        prog = self.program_for(state, draw.vertices_per_primitive)
         self._apply_raster(state)
         self._bind_program(prog, draw, draw.vertices_per_primitive)
         self._vao(self._mesh(draw), prog).render(_MODES[draw.vertices_per_primitive], vertices=len(draw.indices))
@@ -793,7 +824,7 @@ class GpuBackend:
                 self._draw(draw)
             return
         state = first.state
-        prog = self.program_for(state)
+        prog = self.program_for(state, first.vertices_per_primitive)
         self._apply_raster(state)
         u = prog.uniforms
         modelviews = np.array([d.modelview for d in batch], dtype=np.float64)
@@ -835,14 +866,18 @@ class GpuBackend:
             if cached is not None:
                 cached[1].release()
         self.fbo.use()
-        self._raster_state = None  # someone else may have used the context
-        self._clip_distances = None
-        self._bound_block = None
+        if self.owns_context:  # no one else draws here: only fbo.use() set state of its own
+            self._framebuffer.rebound()
+        else:  # someone else may have used the context
+            self._raster_state = None
+            self._clip_distances = None
+            self._bound_block = None
         for command in runs.batches(frame.commands):
             if isinstance(command, Clear):
                 self._clear(command)
                 if command.accum is not None:
                     self._accum_buffer().clear(command.accum, command.scissor)
+                    self._raster_state = None  # moderngl's clear of its framebuffer
             elif isinstance(command, list):
                 self._draw_run(command)
             elif isinstance(command, Accum):
