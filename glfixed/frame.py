@@ -338,6 +338,11 @@ class RenderState:
     sample_coverage: bool = False
     sample_coverage_value: float = 1.0
     sample_coverage_invert: bool = False
+    #: GL_LINE_SMOOTH / GL_POINT_SMOOTH in effect (not on a multisampled framebuffer with
+    #: GL_MULTISAMPLE, where Mesa rasterizes per sample instead): lines and points are drawn
+    #: as Mesa's draw module antialiases them (glfixed/backends/antialias.py)
+    line_smooth: bool = False
+    point_smooth: bool = False
     #: the snapshot this one equals in every field but ``front_material``,
     #: ``back_material`` and the lights' colours (see :meth:`with_values`); None for a
     #: snapshot taken afresh.

@@ -91,6 +91,12 @@
 #ifndef PASSTHROUGH
 #define PASSTHROUGH 0             // the pass-through vertex stage of gpu_primitives.py
 #endif
+#ifndef AA_LINE
+#define AA_LINE 0                 // pass-through quads of antialiased lines (backends/antialias.py)
+#endif
+#ifndef AA_POINT
+#define AA_POINT 0                // pass-through quads of antialiased points
+#endif
 #ifndef SECONDARY_COLOR
 #define SECONDARY_COLOR 0         // 1: lighting off, GL_COLOR_SUM on: the vertices' secondary colours
 #endif

@@ -246,6 +246,26 @@ in float v_fog_coord;
 in vec2 v_pixel;
 uniform sampler2D u_pixels;
 #endif
+#if AA_LINE || AA_POINT
+// Mesa's coverage attribute of antialiased lines and points (glfixed/backends/antialias.py)
+in vec4 v_aa;
+
+float aa_coverage() {
+#if AA_LINE
+    // (x, h, z, half length): across and along the line, each ramping to 0 at the quad's edge
+    vec2 ramp = clamp(v_aa.yw - abs(v_aa.xz), 0.0, 1.0);
+    float len = v_aa.w * 2.0 - 1.0;
+    return ramp.x * ramp.y * min(1.0, len / v_aa.w);
+#else
+    // (u, v, k, 1): outside the unit disc discarded; (1 - d) / (1 - k) where d <= k, else 1
+    float d = v_aa.x * v_aa.x + v_aa.y * v_aa.y;
+    if (d > 1.0) {
+        discard;
+    }
+    return v_aa.z >= d ? (1.0 - d) * (1.0 / (1.0 - v_aa.z)) : 1.0;
+#endif
+}
+#endif
 
 #if DRAW_BOTH_BUFFERS
 // glDrawBuffer(GL_FRONT_AND_BACK): the framebuffer object's front and back colour
@@ -367,6 +387,9 @@ void main() {
 #if FOG
     // then fog, rgb only: C = f C_r + (1 - f) C_f
     rgb = mix(fog_color.rgb, rgb, fog_factor(v_fog_coord));
+#endif
+#if AA_LINE || AA_POINT
+    color.a *= aa_coverage();
 #endif
 #if ALPHA_FUNC
     if (!alpha_passes(color.a)) {

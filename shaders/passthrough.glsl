@@ -34,6 +34,10 @@ in vec4 a_texcoord@;  // units 1..7 (their v_texcoord@ are texture.glsl's)
 #if FOG
 in float a_fog_coord;
 #endif
+#if AA_LINE || AA_POINT
+in vec4 a_aa;
+out vec4 v_aa;  // perspective-correct, as the NIR lowering declares it
+#endif
 
 void main() {
     gl_Position = a_position;
@@ -66,5 +70,8 @@ void main() {
 // @end_for_each_unit
 #if FOG
     v_fog_coord = a_fog_coord;
+#endif
+#if AA_LINE || AA_POINT
+    v_aa = a_aa;
 #endif
 }

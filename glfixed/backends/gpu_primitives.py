@@ -21,8 +21,8 @@ from typing import Any
 import moderngl
 import numpy as np
 
-from glfixed.backends.primitive_pipeline import (Layout, Viewport, exact_clip_xy, exact_viewport, line_runs,
-                                                 triangle_runs, vertex_rows)
+from glfixed.backends.primitive_pipeline import (AA_LINE, Layout, Viewport, exact_clip_xy, exact_viewport, line_runs,
+                                                 point_runs, triangle_runs, vertex_rows)
 from glfixed.backends.shader_source import TEXTURE_UNITS
 from glfixed.frame import LINES, POINTS, TRIANGLES, Draw
 
@@ -30,12 +30,13 @@ _MODES = {POINTS: moderngl.POINTS, LINES: moderngl.LINES, TRIANGLES: moderngl.TR
 
 
 def needs_primitive_stage(draw: Draw) -> bool:
-    """Whether ``draw`` has polygons drawn as lines or points, or stippled lines."""
+    """Whether ``draw`` has polygons drawn as lines or points, stippled lines, or
+    antialiased lines or points."""
     if draw.vertices_per_primitive == TRIANGLES:
         return draw.state.unfilled
     if draw.vertices_per_primitive == LINES:
-        return draw.state.line_stipple is not None
-    return False
+        return draw.state.line_stipple is not None or draw.state.line_smooth
+    return draw.state.point_smooth
 
 
 def stage_defines(defines: dict[str, Any], passthrough: bool) -> dict[str, Any]:
@@ -133,6 +134,8 @@ class PrimitiveStage:
         rows, dist_cols = vertex_rows(captured[:, :4], attrs, eye, state, Viewport(state.viewport))
         if draw.vertices_per_primitive == TRIANGLES:
             runs = triangle_runs(rows, dist_cols, draw.indices, draw.edge_flags, draw.stipple_restart, state, lay)
+        elif draw.vertices_per_primitive == POINTS:
+            runs = point_runs(rows, dist_cols, draw.indices, state)
         else:
             runs = line_runs(rows, dist_cols, draw.indices, draw.stipple_restart, state, lay)
         if runs:
@@ -155,6 +158,13 @@ class PrimitiveStage:
             out.release()
 
     def _render(self, draw: Draw, defines: dict[str, Any], runs, inputs: list[tuple[str, int]], size: int) -> None:
+        if any(run.smooth for run in runs):  # each run on its own: smooth ones have their own program
+            for run in runs:
+                if run.smooth:
+                    self._render_smooth(draw, defines, run, inputs, size)
+                else:
+                    self._render(draw, defines, [run], inputs, size)
+            return
         prog = self._program(defines, capture=False)
         columns = np.concatenate([np.r_[0:4], 8 + np.arange(size)])
         data = np.concatenate([run.vertices[:, columns] for run in runs]).astype(np.float32)
@@ -181,6 +191,32 @@ class PrimitiveStage:
                 vao.render(_MODES[run.kind], vertices=count, first=first)
                 self.ctx.viewport = tuple(int(v) for v in draw.state.viewport)
                 first += count
+        finally:
+            vao.release()
+            vbo.release()
+
+    def _render_smooth(self, draw: Draw, defines: dict[str, Any], run, inputs: list[tuple[str, int]],
+                       size: int) -> None:
+        """The quads of antialiased lines or points (:mod:`glfixed.backends.antialias`): triangles
+        with the coverage attribute, neither stippled nor culled, at exactly the window
+        positions the quads were built at."""
+        aa_defines = dict(defines, AA_LINE=run.smooth == AA_LINE, AA_POINT=run.smooth != AA_LINE)
+        prog = self._program(aa_defines, capture=False)
+        columns = np.concatenate([np.r_[0:4], 8 + np.arange(size)])
+        data = np.concatenate([run.vertices[:, columns], run.coverage], axis=1).astype(np.float32)
+        exact = exact_viewport(draw.state.viewport, (self.ctx.fbo.width, self.ctx.fbo.height))
+        if exact is not None:
+            data[:, 0:2] = exact_clip_xy(run.vertices[:, 4:8], exact)
+        vbo = self.ctx.buffer(np.ascontiguousarray(data).tobytes())
+        fmt = " ".join(f"{n}f" for _, n in inputs) + " 4f"
+        names = [name for name, _ in inputs] + ["a_aa"]
+        vao = self.ctx.vertex_array(prog.program, [(vbo, fmt, *names)], skip_errors=True)
+        try:
+            self._bind(prog, draw, LINES)  # no polygon stipple, no point size
+            if exact is not None:
+                self.ctx.viewport = (-exact, -exact, 2 * exact, 2 * exact)
+            vao.render(moderngl.TRIANGLES, vertices=len(data))
+            self.ctx.viewport = tuple(int(v) for v in draw.state.viewport)
         finally:
             vao.release()
             vbo.release()

@@ -32,6 +32,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from glfixed.backends.antialias import aaline_triangles, aapoint_triangles
 from glfixed.constants import GL_BACK, GL_CCW, GL_FILL, GL_FLAT, GL_FRONT, GL_FRONT_AND_BACK, GL_LINE, GL_POINT
 from glfixed.frame import LINES, POINTS, POLYGON_OFFSET_R, TRIANGLES, RenderState
 
@@ -62,6 +63,13 @@ class Run:
 
     kind: int
     vertices: np.ndarray
+    #: antialiased lines or points drawn as triangles (AA_LINE or AA_POINT), else 0
+    smooth: int = 0
+    #: (n * kind, 4) float32, the coverage attribute of a smooth run
+    coverage: np.ndarray | None = None
+
+
+AA_LINE, AA_POINT = 1, 2
 
 
 class Viewport:
@@ -248,7 +256,7 @@ def clip_lines(rows: np.ndarray, user: int, dist_cols: slice, vp: Viewport) -> t
 
 
 def stipple(lines: np.ndarray, restart: np.ndarray, factor: int, pattern: int,
-            vp: Viewport) -> tuple[np.ndarray, np.ndarray]:
+            vp: Viewport, rectangular: bool = False) -> tuple[np.ndarray, np.ndarray]:
     """(S, 2, C) window-space lines -> (D, 2, C) the sub-segments the pattern keeps, and
     (D,) the line each came from.
 
@@ -256,12 +264,17 @@ def stipple(lines: np.ndarray, restart: np.ndarray, factor: int, pattern: int,
     length = max(|dx|, |dy|); pixel i of a line is kept where bit
     ((counter + i) / factor) mod 16 of the pattern is set, and each run of kept
     pixels [s, e) becomes the sub-segment from t = s / length to e / length
-    (Mesa's draw_pipe_stipple.c, Mesa 22).
+    (Mesa's draw_pipe_stipple.c, Mesa 22).  ``rectangular`` lines (the quads of smooth
+    lines) measure their Euclidean length instead, as Mesa does for them.
     """
     if len(lines) == 0:
         return lines, np.zeros(0, np.int64)
     a, b = lines[:, 0, WIN], lines[:, 1, WIN]
-    length = np.maximum(np.abs(b[:, 0] - a[:, 0]), np.abs(b[:, 1] - a[:, 1])).astype(np.float32)
+    if rectangular:
+        dx, dy = (b[:, 0] - a[:, 0]).astype(np.float32), (b[:, 1] - a[:, 1]).astype(np.float32)
+        length = np.sqrt((dx * dx + dy * dy).astype(np.float32)).astype(np.float32)
+    else:
+        length = np.maximum(np.abs(b[:, 0] - a[:, 0]), np.abs(b[:, 1] - a[:, 1])).astype(np.float32)
     finite = np.isfinite(length)
     steps = np.where(finite, np.ceil(length), 0).astype(np.int64)
     # the counter at each line's start: a cumulative sum of steps, restarting
@@ -395,7 +408,7 @@ def _unfilled(corners: np.ndarray, flags: np.ndarray, restart: np.ndarray, modes
         line_restart = first_of_tri & ((seen[tri_of_edge] - before) > 0)
         line_restart[0] = True
         factor, pattern = state.line_stipple
-        lines, owner = stipple(lines, line_restart, factor, pattern, vp)
+        lines, owner = stipple(lines, line_restart, factor, pattern, vp, state.line_smooth)
         line_tri = tri_of_edge[owner]
     else:
         line_tri = tri_of_edge
@@ -404,7 +417,8 @@ def _unfilled(corners: np.ndarray, flags: np.ndarray, restart: np.ndarray, modes
     points = corners[point_tris][point_on]
     point_tri = np.repeat(point_tris, 3)[point_on.reshape(-1)]
     fill_tri = np.nonzero(kinds == TRIANGLES)[0]
-    return _runs(kinds, {TRIANGLES: (corners[fill_tri], fill_tri), LINES: (lines, line_tri), POINTS: (points, point_tri)})
+    runs = _runs(kinds, {TRIANGLES: (corners[fill_tri], fill_tri), LINES: (lines, line_tri), POINTS: (points, point_tri)})
+    return smooth_runs(runs, state, vp)
 
 
 def _runs(kinds: np.ndarray, parts: dict[int, tuple[np.ndarray, np.ndarray]]) -> list[Run]:
@@ -442,6 +456,38 @@ def line_runs(rows: np.ndarray, dist_cols: slice, indices: np.ndarray, restart: 
         previous = np.concatenate([[-1], kept[:-1]])
         kept_restart |= before[kept] - before[previous + 1] > 0
         kept_restart[0] = True
-    factor, pattern = state.line_stipple
-    pieces, _ = stipple(lines, kept_restart, factor, pattern, vp)
-    return [Run(LINES, pieces.reshape(-1, pieces.shape[-1]))] if len(pieces) else []
+    if state.line_stipple is None:
+        pieces = lines
+    else:
+        factor, pattern = state.line_stipple
+        pieces, _ = stipple(lines, kept_restart, factor, pattern, vp, state.line_smooth)
+    return smooth_runs([Run(LINES, pieces.reshape(-1, pieces.shape[-1]))] if len(pieces) else [], state, vp)
+
+
+def point_runs(rows: np.ndarray, dist_cols: slice, indices: np.ndarray, state: RenderState) -> list[Run]:
+    """A POINTS draw: the points inside every plane (Mesa's draw module drops the others)."""
+    vp = Viewport(state.viewport)
+    points = rows[np.asarray(indices, np.int64).reshape(-1)]
+    inside = (_plane_distances(points, len(state.clip_planes), dist_cols) >= 0).all(axis=1)
+    points = points[inside]
+    return smooth_runs([Run(POINTS, points)] if len(points) else [], state, vp)
+
+
+def smooth_runs(runs: list[Run], state: RenderState, vp: Viewport) -> list[Run]:
+    """Runs of lines (points) as the quads of antialiased lines (points) where GL_LINE_SMOOTH
+    (GL_POINT_SMOOTH) is in effect (glfixed/backends/antialias.py)."""
+    out: list[Run] = []
+    for run in runs:
+        if run.kind == LINES and state.line_smooth:
+            tri, cov = aaline_triangles(run.vertices.reshape(-1, 2, run.vertices.shape[-1]), state.line_width)
+            smooth = AA_LINE
+        elif run.kind == POINTS and state.point_smooth:
+            tri, cov = aapoint_triangles(run.vertices, state.point_size)
+            smooth = AA_POINT
+        else:
+            out.append(run)
+            continue
+        if len(tri):
+            tri[:, CLIP] = vp.clip(tri[:, WIN])
+            out.append(Run(TRIANGLES, tri, smooth, cov))
+    return out

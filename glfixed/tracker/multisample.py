@@ -14,7 +14,8 @@ from __future__ import annotations
 import numpy as np
 
 from glfixed.constants import (
-    GL_ALWAYS, GL_EQUAL, GL_GEQUAL, GL_GREATER, GL_LEQUAL, GL_LESS, GL_MULTISAMPLE, GL_NEVER, GL_NOTEQUAL,
+    GL_ALWAYS, GL_EQUAL, GL_GEQUAL, GL_GREATER, GL_LEQUAL, GL_LESS, GL_LINE_SMOOTH, GL_MULTISAMPLE, GL_NEVER,
+    GL_NOTEQUAL, GL_POINT_SMOOTH,
     GL_SAMPLE_ALPHA_TO_COVERAGE, GL_SAMPLE_ALPHA_TO_ONE, GL_SAMPLE_COVERAGE, GL_SAMPLE_COVERAGE_INVERT,
     GL_SAMPLE_COVERAGE_VALUE,
 )
@@ -31,6 +32,14 @@ def multisample_fields(caps: dict, raster: dict, config: FramebufferConfig) -> d
         "sample_coverage_value": float(raster[GL_SAMPLE_COVERAGE_VALUE]),
         "sample_coverage_invert": bool(raster[GL_SAMPLE_COVERAGE_INVERT]),
     }
+
+
+def smooth_fields(caps: dict, config: FramebufferConfig) -> dict:
+    """``line_smooth`` and ``point_smooth`` as they act: Mesa's antialiasing stages stand
+    aside while multisample rasterization is in effect."""
+    active = bool(caps[GL_MULTISAMPLE]) and config.samples > 0
+    return {"line_smooth": bool(caps[GL_LINE_SMOOTH]) and not active,
+            "point_smooth": bool(caps[GL_POINT_SMOOTH]) and not active}
 
 
 def _passes(func: int, alpha: int, ref: int) -> bool:

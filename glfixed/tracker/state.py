@@ -26,7 +26,7 @@ from glfixed.tracker.display_lists import DisplayLists
 from glfixed.tracker.evaluators import MAX_EVAL_ORDER, Evaluators
 from glfixed.tracker.lighting import Lighting
 from glfixed.tracker.matrices import MatrixStacks
-from glfixed.tracker.multisample import alpha_test_fields, multisample_fields
+from glfixed.tracker.multisample import alpha_test_fields, multisample_fields, smooth_fields
 from glfixed.tracker.overrides import Overrides
 from glfixed.tracker.pixels import PixelOperations
 from glfixed.tracker.stipple import pack_polygon_stipple, unpack_polygon_stipple
@@ -765,6 +765,7 @@ class Tracker(FragmentOps):
             **fields,
             **self.fragment_fields(),
             **multisample,
+            **smooth_fields(caps, self.config),
         )
         return state
 
