@@ -32,7 +32,7 @@ from glfixed.constants import (
 )
 from glfixed.frame import LINES, POINTS, TRIANGLES, Draw, TextureState
 
-from . import bump, polygons, raster
+from . import bump, polygons, raster, smooth
 from .fog_alpha import alpha_test_passes, apply_fog
 from .fragment_ops import depth_stencil, inside_scissor, logic_op
 from .framebuffer import Framebuffer, blend, masked, quantize
@@ -192,7 +192,7 @@ class DrawRenderer:
         prims, front = p.corners, p.front
         win, inv_w = raster.to_window(prims[:, :, :4], st.viewport)
         win[..., :2] += offset
-        prim, fx, fy, lam = self._rasterize(p, win, st)
+        prim, fx, fy, lam, coverage = self._rasterize(p, win, st)
         gx, gy = np.zeros((len(prims), 3)), np.zeros((len(prims), 3))
         tri = p.kind == TRIANGLES
         if tri.any():
@@ -212,6 +212,7 @@ class DrawRenderer:
             lam = lam + gx[prim] * offset[0] + gy[prim] * offset[1]
         pix = fy * fb.width + fx
         ctx = _Frags(self, draw, lay, prims, inv_w, front, gx, gy)
+        ctx.coverage = coverage
         self.fragment_stage(st, ctx, prims, prim, pix, lam, z)
 
     def fragment_stage(self, st, ctx, prims, prim, pix, lam, z) -> None:
@@ -303,14 +304,26 @@ class DrawRenderer:
 
     def _rasterize(self, p: polygons.Primitives, win: np.ndarray, st) -> tuple[np.ndarray, ...]:
         """Fragments (prim, x, y, lam) of every primitive, in primitive order, after the
-        polygon stipple (filled triangles) and the line stipple (lines)."""
+        polygon stipple (filled triangles) and the line stipple (lines), and the coverage of
+        the fragments of smooth lines and points (a :class:`smooth.CoverageLookup`, or None)."""
         fb = self.fb
-        parts = []
+        parts, covered = [], []
         for kind in (TRIANGLES, LINES, POINTS):
             which = np.nonzero(p.kind == kind)[0]
             if len(which) == 0:
                 continue
-            if kind == TRIANGLES:
+            if kind == LINES and st.line_smooth:
+                pieces = None
+                if st.line_stipple is not None:
+                    pieces = smooth.stipple_pieces(win[which], p.counter[which], *st.line_stipple)
+                prim, fx, fy, lam, cov = smooth.line_fragments(win[which], st.line_width, fb.width, fb.height, pieces)
+                keep = None
+                covered.append((which[prim], fy * fb.width + fx, cov))
+            elif kind == POINTS and st.point_smooth:
+                prim, fx, fy, lam, cov = smooth.point_fragments(win[which][:, 0], st.point_size, fb.width, fb.height)
+                keep = None
+                covered.append((which[prim], fy * fb.width + fx, cov))
+            elif kind == TRIANGLES:
                 prim, fx, fy, lam = raster.rasterize_triangles(win[which], fb.width, fb.height)
                 keep = polygon_stipple_keeps(st.polygon_stipple, fx, fy)
             elif kind == LINES:
@@ -325,10 +338,14 @@ class DrawRenderer:
             if keep is not None:
                 prim, fx, fy, lam = prim[keep], fx[keep], fy[keep], lam[keep]
             parts.append((prim, fx, fy, lam))
+        lookup = None
+        if covered:
+            c_prim, c_pix, c_cov = (np.concatenate(a) for a in zip(*covered))
+            lookup = smooth.CoverageLookup(c_prim, c_pix, c_cov, fb.width * fb.height)
         if not parts:
             z = np.zeros(0, np.int64)
-            return z, z, z, np.zeros((0, 3))
-        return tuple(np.concatenate(a) for a in zip(*parts))
+            return z, z, z, np.zeros((0, 3)), lookup
+        return (*(np.concatenate(a) for a in zip(*parts)), lookup)
 
 
 def polygon_stipple_keeps(rows: tuple[int, ...] | None, fx: np.ndarray, fy: np.ndarray) -> np.ndarray | None:
@@ -378,6 +395,8 @@ class _Frags:
     def __init__(self, renderer, draw, lay, prims, inv_w, front, gx, gy) -> None:
         self.r, self.draw, self.lay = renderer, draw, lay
         self.prims, self.inv_w, self.front, self.gx, self.gy = prims, inv_w, front, gx, gy
+        #: the coverage of smooth lines' and points' fragments (multiplies alpha), or None
+        self.coverage = None
 
     def shade(self, prim: np.ndarray, lam: np.ndarray, pix: np.ndarray, trace: dict | None = None) -> np.ndarray:
         """The fragments' RGBA.  ``trace``, when given, receives the stages' values (the
@@ -437,6 +456,8 @@ class _Frags:
             if trace is not None:
                 trace["fog_coord"] = interp("fog")[:, 0]
             rgba = apply_fog(st, interp("fog")[:, 0], rgba)
+        if self.coverage is not None:  # antialiased lines and points, after fog (as Mesa)
+            rgba[:, 3] = np.clip(rgba[:, 3] * self.coverage(prim, pix), 0.0, 1.0)
         if trace is not None:
             trace["rgba"] = rgba
         return rgba

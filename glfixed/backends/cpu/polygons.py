@@ -134,12 +134,13 @@ def stipple_counters(lengths: np.ndarray, restart: np.ndarray) -> np.ndarray:
     return total - total[last]
 
 
-def line_lengths(lines: np.ndarray, viewport) -> np.ndarray:
+def line_lengths(lines: np.ndarray, viewport, euclidean: bool = False) -> np.ndarray:
     """max(|dx|, |dy|) of (S, 2, K) clip-space lines in window space, measured as Mesa
     measures it: on float32 window positions from float32 clip coordinates, 1/w, and
     ndc * (w/2) + (x + w/2) rounded once (a fused multiply-add).  The counter advances by
     the ceiling of it, so a 45-degree segment whose exact length is a whole number of
-    pixels advances by one more or less as that last rounding goes."""
+    pixels advances by one more or less as that last rounding goes.  ``euclidean``: the
+    length itself (what Mesa's stipple measures smooth lines by)."""
     clip = np.asarray(lines[:, :, :4], np.float32)
     vx, vy, vw, vh = (float(v) for v in viewport)
     scale = np.array([vw / 2, vh / 2], np.float32).astype(np.float64)
@@ -148,6 +149,9 @@ def line_lengths(lines: np.ndarray, viewport) -> np.ndarray:
         oow = np.float32(1.0) / clip[..., 3:4]
         ndc = (clip[..., :2] * oow).astype(np.float32)
         w = (ndc.astype(np.float64) * scale + translate).astype(np.float32)
+    if euclidean:
+        d = (w[:, 1] - w[:, 0]).astype(np.float32)
+        return np.sqrt((d * d).sum(axis=1, dtype=np.float32)).astype(np.float32)
     return np.max(np.abs(w[:, 1] - w[:, 0]), axis=1)
 
 
@@ -207,7 +211,7 @@ def unfilled_primitives(corners: np.ndarray, draw: Draw, user: slice | None) -> 
     counter = np.zeros(len(items), np.int64)
     if line_meta and st.line_stipple is not None:
         which = np.array([i for i, _ in line_meta])
-        counter[which] = stipple_counters(line_lengths(prim_corners[which][:, :2], st.viewport),
+        counter[which] = stipple_counters(line_lengths(prim_corners[which][:, :2], st.viewport, st.line_smooth),
                                           np.array([r for _, r in line_meta]))
     return Primitives(prim_corners, kind, front[source], offsets[source], counter)
 
@@ -220,4 +224,4 @@ def line_counters(lines: np.ndarray, parents: np.ndarray, draw: Draw) -> np.ndar
     seen = np.cumsum(restart)
     previous = np.concatenate([[-1], parents[:-1]])
     kept_restart = (seen[parents] - np.where(previous >= 0, seen[np.maximum(previous, 0)], 0)) > 0
-    return stipple_counters(line_lengths(lines, draw.state.viewport), kept_restart)
+    return stipple_counters(line_lengths(lines, draw.state.viewport, draw.state.line_smooth), kept_restart)
