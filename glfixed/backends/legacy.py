@@ -427,7 +427,8 @@ class LegacyBackend:
                 GL.glDisable(GL.GL_CLIP_PLANE0 + i)
 
     def _polygon_state(self, state: RenderState) -> None:
-        """glPolygonMode per face, glPolygonOffset, the line and polygon stipples."""
+        """glPolygonMode per face, glPolygonOffset, the line and polygon stipples, smooth
+        lines and points."""
         GL = self.GL
         GL.glPolygonMode(GL.GL_FRONT, state.polygon_mode_front)
         GL.glPolygonMode(GL.GL_BACK, state.polygon_mode_back)
@@ -438,6 +439,8 @@ class LegacyBackend:
         if state.line_stipple is not None:
             GL.glLineStipple(*state.line_stipple)
         _enable(GL, GL.GL_LINE_STIPPLE, state.line_stipple is not None)
+        _enable(GL, GL.GL_LINE_SMOOTH, state.line_smooth)  # Mesa antialiases them itself
+        _enable(GL, GL.GL_POINT_SMOOTH, state.point_smooth)
         if state.polygon_stipple is not None:
             GL.glPolygonStipple(_stipple_bytes(state.polygon_stipple))
         _enable(GL, GL.GL_POLYGON_STIPPLE, state.polygon_stipple is not None)

@@ -1,6 +1,5 @@
 # frames: 3
 # keys: <NONE>rm
-# xfail: 0,1 -- GL_LINE_SMOOTH is recorded but not drawn (README, Known limits): Mesa's draw module antialiases the lines (coverage-blended edges), glfixed draws them aliased
 """Red Book examples 6-3 (aargb.c) and 9-10 (multitex.c) in PyOpenGL: two crossing
 antialiased lines (GL_LINE_SMOOTH, blending, glHint(GL_LINE_SMOOTH_HINT, GL_DONT_CARE),
 glLineWidth(1.5)), turned by 'r'; 'm' switches to multitex.c: two textures on units 0
