@@ -85,6 +85,33 @@ def strip_and_outline(gl, glu):
     gl.glEnd()
 
 
+def perspective(gl, glu):
+    """Smooth lines and a point under a perspective projection, one line clipped by the
+    view volume: the coverage attribute is interpolated perspective-correctly over each of
+    the quad's two triangles."""
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    glu.gluPerspective(60.0, 1.0, 0.5, 20.0)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glEnable(gl.GL_LINE_SMOOTH)
+    _blend(gl)
+    gl.glLineWidth(2.0)
+    gl.glBegin(gl.GL_LINES)
+    for (a, b), (ca, cb) in (
+            (((-1.5, -0.7, -1.2), (1.2, 0.9, -9.0)), ((1, 0, 0, 1), (0, 0, 1, 1))),
+            (((-1.5, 0.7, -1.2), (0.2, -0.9, -7.0)), ((1, 1, 0, 1), (0, 1, 1, 1)))):
+        gl.glColor4f(*ca)
+        gl.glVertex3f(*a)
+        gl.glColor4f(*cb)
+        gl.glVertex3f(*b)
+    gl.glEnd()
+    gl.glEnable(gl.GL_POINT_SMOOTH)
+    gl.glPointSize(5.5)
+    gl.glBegin(gl.GL_POINTS)
+    gl.glColor4f(0.0, 1.0, 0.0, 0.5)
+    gl.glVertex3f(0.3, 0.3, -2.0)
+    gl.glEnd()
+
+
 POINT_SIZES = (1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 1.5, 2.5, 4.5, 6.3)
 
 
@@ -113,6 +140,7 @@ SCENES = {
     "lines_stippled": star(1.0, True, stipple=(2, 0x3F3F)),
     "lines_stippled_opaque": star(2.0, False, stipple=(1, 0x0F0F)),
     "strip_and_outline": strip_and_outline,
+    "perspective": perspective,
     "points_blend": dots(1.0, True),
     "points_translucent": dots(0.4, True),
     "points_opaque_translucent": dots(0.4, False),

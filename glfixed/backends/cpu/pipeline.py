@@ -192,7 +192,7 @@ class DrawRenderer:
         prims, front = p.corners, p.front
         win, inv_w = raster.to_window(prims[:, :, :4], st.viewport)
         win[..., :2] += offset
-        prim, fx, fy, lam, coverage = self._rasterize(p, win, st)
+        prim, fx, fy, lam, coverage = self._rasterize(p, win, st, inv_w)
         gx, gy = np.zeros((len(prims), 3)), np.zeros((len(prims), 3))
         tri = p.kind == TRIANGLES
         if tri.any():
@@ -302,7 +302,8 @@ class DrawRenderer:
         pixel; with blending, once per layer in primitive order).  The pixel inspector
         (:mod:`glfixed.lab.inspector`) overrides it to see which fragment made a pixel."""
 
-    def _rasterize(self, p: polygons.Primitives, win: np.ndarray, st) -> tuple[np.ndarray, ...]:
+    def _rasterize(self, p: polygons.Primitives, win: np.ndarray, st,
+                   inv_w: np.ndarray | None = None) -> tuple[np.ndarray, ...]:
         """Fragments (prim, x, y, lam) of every primitive, in primitive order, after the
         polygon stipple (filled triangles) and the line stipple (lines), and the coverage of
         the fragments of smooth lines and points (a :class:`smooth.CoverageLookup`, or None)."""
@@ -316,7 +317,9 @@ class DrawRenderer:
                 pieces = None
                 if st.line_stipple is not None:
                     pieces = smooth.stipple_pieces(win[which], p.counter[which], *st.line_stipple)
-                prim, fx, fy, lam, cov = smooth.line_fragments(win[which], st.line_width, fb.width, fb.height, pieces)
+                prim, fx, fy, lam, cov = smooth.line_fragments(
+                    win[which], st.line_width, fb.width, fb.height, pieces,
+                    None if inv_w is None else inv_w[which][:, :2])
                 keep = None
                 covered.append((which[prim], fy * fb.width + fx, cov))
             elif kind == POINTS and st.point_smooth:

@@ -8,7 +8,10 @@ The model (Mesa 22.3.6's, measured; see glfixed/backends/antialias.py for the GP
   diagonal from the rectangle's p0-side right corner to its p1-side left corner.  With
   a = (c - p0) . u (along) and b = (c - p0) x u (across), coverage is
   clamp(h - |b|) * clamp(L/2 + 0.5 - |a - L/2|) * min(1, L / (L/2 + 0.5)), and the
-  vertices' values are interpolated by t = (a + 0.5) / (L + 1) from p0 to p1;
+  vertices' values are interpolated by t = (a + 0.5) / (L + 1) from p0 to p1.  Under
+  perspective b and a - L/2 are the values (-h .. h, -(L/2 + 0.5) .. L/2 + 0.5) at the
+  corners interpolated perspective-correctly over each triangle, as the GPU interpolates
+  the attribute (the corners at p0 having p0's w, those at p1 p1's), so the split shows;
 * stippled smooth lines are first cut into the pieces the pattern keeps, counting by
   the Euclidean length (the counter advancing by ceil(L)); each piece is a line as above;
 * point at p of size s: half side r = 1 (s <= 2) or s / 2; fragments in the square of
@@ -51,9 +54,15 @@ def stipple_pieces(win: np.ndarray, counter: np.ndarray, factor: int, pattern: i
 
 
 def line_fragments(win: np.ndarray, width: float, fb_width: int, fb_height: int,
-                   pieces: tuple[np.ndarray, ...] | None = None) -> tuple[np.ndarray, ...]:
+                   pieces: tuple[np.ndarray, ...] | None = None,
+                   inv_w: np.ndarray | None = None) -> tuple[np.ndarray, ...]:
     """Fragments (prim, x, y, lam, coverage) of (S, 2, >=2) window-space smooth lines, or of
-    their stipple ``pieces`` (line, t0, t1); lam weighs the line's two vertices."""
+    their stipple ``pieces`` (line, t0, t1); lam weighs the line's two vertices.  ``inv_w``
+    (S, 2): the vertices' 1/w, by which the distance along is interpolated (perspective-
+    correct between the ends of the line or dash, 1/w itself running linearly in window
+    space as Mesa cuts dashes)."""
+    if inv_w is None:
+        inv_w = np.ones((len(win), 2))
     if pieces is None:
         line, t0, t1 = np.arange(len(win)), np.zeros(len(win)), np.ones(len(win))
     else:
@@ -68,19 +77,41 @@ def line_fragments(win: np.ndarray, width: float, fb_width: int, fb_height: int,
     u = d / length[:, None]
     n = np.stack([-u[:, 1], u[:, 0]], axis=1)  # the left normal
     h = half_width(width)
-    c0l, c0r = p0 - 0.5 * u + h * n, p0 - 0.5 * u - h * n
-    c1l, c1r = p1 + 0.5 * u + h * n, p1 + 0.5 * u - h * n
-    tris = np.stack([np.stack([c1l, c0r, c0l], 1), np.stack([c1r, c0r, c1l], 1)], 1).reshape(-1, 3, 2)
-    tri, fx, fy, _ = raster.rasterize_triangles(tris, fb_width, fb_height)
-    q = tri // 2
-    c = np.stack([fx + 0.5, fy + 0.5], axis=1) - p0[q]
-    along = np.einsum("fk,fk->f", c, u[q])
-    across = np.einsum("fk,fk->f", c, n[q])
-    L = length[q]
-    hl = L / 2 + 0.5
-    cov = np.clip(h - np.abs(across), 0, 1) * np.clip(hl - np.abs(along - L / 2), 0, 1) * np.minimum(1.0, L / hl)
-    t_piece = np.clip((along + 0.5) / (L + 1.0), 0.0, 1.0)
-    t = t0[q] + t_piece * (t1[q] - t0[q])  # along the whole line
+    hl = length / 2 + 0.5
+    iw0, iw1 = inv_w[line, 0], inv_w[line, 1]
+    iwa, iwb = iw0 + t0 * (iw1 - iw0), iw0 + t1 * (iw1 - iw0)  # 1/w at the dash's ends
+    # corners: (position, across value, along value, 1/w, at the far end)
+    corners = {
+        "0l": (p0 - 0.5 * u + h * n, -h, -hl, iwa, 0.0), "0r": (p0 - 0.5 * u - h * n, h, -hl, iwa, 0.0),
+        "1l": (p1 + 0.5 * u + h * n, -h, hl, iwb, 1.0), "1r": (p1 + 0.5 * u - h * n, h, hl, iwb, 1.0),
+    }
+    split = (("1l", "0r", "0l"), ("1r", "0r", "1l"))  # the diagonal from 0r to 1l
+    tris = np.stack([np.stack([corners[k][0] for k in tri], 1) for tri in split], 1).reshape(-1, 3, 2)
+    tri, fx, fy, bary = raster.rasterize_triangles(tris, fb_width, fb_height)
+    q, half = tri // 2, tri % 2
+
+    def corner_values(field: int) -> np.ndarray:
+        """(F, 3) the value ``field`` at each fragment's triangle's corners."""
+        out = np.empty((len(q), 3))
+        for which, names in enumerate(split):
+            sel = half == which
+            for j, name in enumerate(names):
+                value = corners[name][field]
+                out[sel, j] = value[q[sel]] if np.ndim(value) else value
+        return out
+
+    # the across and along values interpolated perspective-correctly over the triangle, as
+    # the GPU interpolates the coverage attribute
+    wb = bary * corner_values(3)
+    mu = wb / wb.sum(axis=1, keepdims=True)
+    across = np.einsum("fk,fk->f", mu, corner_values(1))
+    middle = np.einsum("fk,fk->f", mu, corner_values(2))
+    L, hlq = length[q], hl[q]
+    cov = np.clip(h - np.abs(across), 0, 1) * np.clip(hlq - np.abs(middle), 0, 1) * np.minimum(1.0, L / hlq)
+    # the vertices' values: each corner carries the near or the far end's; in window-space
+    # weights of the line's two vertices (the shading stage applies their 1/w)
+    far = np.einsum("fk,fk->f", bary, corner_values(4))
+    t = t0[q] + far * (t1[q] - t0[q])
     lam = np.zeros((len(q), 3))
     lam[:, 0], lam[:, 1] = 1.0 - t, t
     return line[q], fx, fy, lam, cov
