@@ -112,6 +112,59 @@ def perspective(gl, glu):
     gl.glEnd()
 
 
+def alpha_tested(gl, glu):
+    """The coverage multiplies alpha before the alpha test."""
+    _ortho(gl)
+    gl.glEnable(gl.GL_LINE_SMOOTH)
+    gl.glEnable(gl.GL_ALPHA_TEST)
+    gl.glAlphaFunc(gl.GL_GREATER, 0.5)
+    gl.glLineWidth(2.5)
+    gl.glBegin(gl.GL_LINES)
+    gl.glColor4f(1.0, 1.0, 0.0, 1.0)
+    gl.glVertex2f(3.3, 4.1)
+    gl.glVertex2f(44.2, 30.7)
+    gl.glVertex2f(4.3, 40.1)
+    gl.glVertex2f(40.2, 38.7)
+    gl.glEnd()
+
+
+def polygon_points(gl, glu):
+    """A triangle drawn as smooth points (GL_POINT mode), translucent."""
+    _ortho(gl)
+    gl.glEnable(gl.GL_POINT_SMOOTH)
+    _blend(gl)
+    gl.glPointSize(6.5)
+    gl.glPolygonMode(gl.GL_FRONT_AND_BACK, gl.GL_POINT)
+    gl.glBegin(gl.GL_TRIANGLES)
+    for color, (x, y) in (((1, 0, 0, 0.7), (5.3, 4.1)), ((0, 1, 0, 0.7), (40.2, 9.7)), ((0, 0, 1, 0.7), (17.6, 37.4))):
+        gl.glColor4f(*color)
+        gl.glVertex2f(x, y)
+    gl.glEnd()
+
+
+def lit_fogged_loop(gl, glu):
+    """A lit, fogged smooth line loop, added (GL_SRC_ALPHA, GL_ONE)."""
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glOrtho(-1, 1, -1, 1, -1, 1)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glEnable(gl.GL_LIGHTING)
+    gl.glEnable(gl.GL_LIGHT0)
+    gl.glEnable(gl.GL_FOG)
+    gl.glFogi(gl.GL_FOG_MODE, gl.GL_LINEAR)
+    gl.glFogf(gl.GL_FOG_START, -1.0)
+    gl.glFogf(gl.GL_FOG_END, 1.5)
+    gl.glEnable(gl.GL_LINE_SMOOTH)
+    gl.glEnable(gl.GL_BLEND)
+    gl.glBlendFunc(gl.GL_SRC_ALPHA, gl.GL_ONE)
+    gl.glLineWidth(1.7)
+    gl.glBegin(gl.GL_LINE_LOOP)
+    for i in range(7):
+        t = i * 2 * np.pi / 7
+        gl.glNormal3f(np.cos(t), np.sin(t), 0.5)
+        gl.glVertex3f(0.8 * np.cos(t), 0.8 * np.sin(t), 0.3 * np.sin(2 * t))
+    gl.glEnd()
+
+
 POINT_SIZES = (1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 1.5, 2.5, 4.5, 6.3)
 
 
@@ -141,6 +194,9 @@ SCENES = {
     "lines_stippled_opaque": star(2.0, False, stipple=(1, 0x0F0F)),
     "strip_and_outline": strip_and_outline,
     "perspective": perspective,
+    "alpha_tested": alpha_tested,
+    "polygon_points": polygon_points,
+    "lit_fogged_loop": lit_fogged_loop,
     "points_blend": dots(1.0, True),
     "points_translucent": dots(0.4, True),
     "points_opaque_translucent": dots(0.4, False),
