@@ -113,7 +113,16 @@ def glVertex3f(x: float, y: float, z: float) -> None:
         raise NoCurrentContextError()
     t = context.tracker
     if t.lists.compiling is None or not t.lists.intercept(glVertex3f, (x, y, z)):
-        t.vertices.vertex(x, y, z, 1.0)
+        v = t.vertices
+        if v.mode is not None:  # outside glBegin/glEnd a vertex has no effect
+            # Vertices.vertex written out: the call is a fifth of this, the hottest
+            # command of immediate mode (keep the two in step)
+            v.pending_position.extend((x, y, z, 1.0))
+            v.pending_normal.extend(v.normal)
+            v.pending_color.append(v.color)
+            v.pending_texcoord.append(v.texcoord)
+            if v.pending_extra is not None:
+                v.pending_extra.append(v.extra)
 
 
 def glVertex2f(x: float, y: float) -> None:

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import ctypes
 import itertools
+import struct
 from dataclasses import dataclass
 
 import numpy as np
@@ -96,6 +97,14 @@ class ClientArray:
         return values.astype(np.float32)
 
 
+def _floats(values: list[float], width: int) -> np.ndarray:
+    """(n, width) float32 of a flat list of Python numbers.  Packed as doubles first:
+    about twice as fast as numpy's conversion of a list, and the same float32 values
+    (each double rounds to nearest, as numpy's own conversion rounds it)."""
+    doubles = np.frombuffer(struct.pack(f"{len(values)}d", *values), dtype=np.float64)
+    return doubles.astype(np.float32).reshape(-1, width)
+
+
 def _rows(values: list[tuple[float, ...]], width: int) -> np.ndarray:
     """(n, width) float32 of per-vertex tuples: one tile when every vertex has the same one."""
     n = len(values)
@@ -129,12 +138,13 @@ class Vertices:
         # tracker takes them (one conversion for a run of primitives): positions and
         # normals flat (x, y, z, w, x, ...), which numpy converts several times faster
         # than tuples; colours and texture coordinates as the current tuples, most
-        # often one shared by every vertex.
+        # often one shared by every vertex.  glVertex3f (glfixed/gl/vertices.py) appends
+        # to these lists itself, as :meth:`vertex` does.
         self._begin_count = 0  # pending vertices when the open primitive began
-        self._position: list[float] = []
-        self._normal: list[float] = []
-        self._color: list[tuple[float, float, float, float]] = []
-        self._texcoord: list[tuple[float, float, float, float]] = []
+        self.pending_position: list[float] = []
+        self.pending_normal: list[float] = []
+        self.pending_color: list[tuple[float, float, float, float]] = []
+        self.pending_texcoord: list[tuple[float, float, float, float]] = []
         self.arrays: dict[int | tuple[int, int], ClientArray] = {}
         self.enabled_arrays: set[int | tuple[int, int]] = set()
         #: glClientActiveTexture's unit: the texture coordinate array commands act on
@@ -145,7 +155,7 @@ class Vertices:
                              defaults.CURRENT_DEFAULTS[GL_CURRENT_FOG_COORD])
         # per pending vertex, its copy of ``extra``: recorded from the first change of one
         # on (None: every pending vertex has the current ones)
-        self._extra: list[tuple] | None = None
+        self.pending_extra: list[tuple] | None = None
         self.edge_flag = defaults.EDGE_FLAG_DEFAULT
         # glEdgeFlag inside glBegin/glEnd: (vertex index in the primitive from which it
         # holds, flag), so that glVertex stays free of it; end() turns them into last_edge_flags
@@ -160,17 +170,17 @@ class Vertices:
 
     # -- GL 1.3-1.4 current attributes ------------------------------------------------
     def _set_extra(self, extra: tuple) -> None:
-        if self._extra is None:
+        if self.pending_extra is None:
             if extra == self.extra:
                 return
             # from now on every vertex records them; the pending ones had the old values
-            self._extra = [self.extra] * len(self._color)
+            self.pending_extra = [self.extra] * len(self.pending_color)
         self.extra = extra
 
     @property
     def has_extras(self) -> bool:
         """Pending vertices carry GL 1.3-1.4 attributes of their own."""
-        return self._extra is not None
+        return self.pending_extra is not None
 
     def unit_texcoord(self, unit: int) -> tuple[float, float, float, float]:
         """The current texture coordinates of ``unit``."""
@@ -208,7 +218,7 @@ class Vertices:
         if mode not in MODES:
             raise GLError(GL_INVALID_ENUM, f"glBegin: not a primitive mode: {int(mode):#x}")
         self.mode = mode
-        self._begin_count = len(self._color)
+        self._begin_count = len(self.pending_color)
         self._edge_changes = []
         self._begin_edge_flag = self.edge_flag
 
@@ -216,28 +226,29 @@ class Vertices:
         """glEdgeFlag: the flag of the vertices that follow."""
         self.edge_flag = bool(flag)
         if self.mode is not None:
-            self._edge_changes.append((len(self._color) - self._begin_count, self.edge_flag))
+            self._edge_changes.append((len(self.pending_color) - self._begin_count, self.edge_flag))
 
     def vertex(self, x: float, y: float, z: float, w: float) -> None:
+        # glVertex3f repeats this body inline: keep the two in step
         if self.mode is None:
             return  # GL: a vertex outside glBegin/glEnd has no effect
-        self._position.extend((x, y, z, w))
-        self._normal.extend(self.normal)
-        self._color.append(self.color)
-        self._texcoord.append(self.texcoord)
-        if self._extra is not None:
-            self._extra.append(self.extra)
+        self.pending_position.extend((x, y, z, w))
+        self.pending_normal.extend(self.normal)
+        self.pending_color.append(self.color)
+        self.pending_texcoord.append(self.texcoord)
+        if self.pending_extra is not None:
+            self.pending_extra.append(self.extra)
 
     def add_vertex(self, position, normal, color, texcoord) -> None:
         """A vertex with attributes of its own (an evaluated one): the current values stay."""
         if self.mode is None:
             return
-        self._position.extend(position)
-        self._normal.extend(normal)
-        self._color.append(tuple(color))
-        self._texcoord.append(tuple(texcoord))
-        if self._extra is not None:
-            self._extra.append(self.extra)
+        self.pending_position.extend(position)
+        self.pending_normal.extend(normal)
+        self.pending_color.append(tuple(color))
+        self.pending_texcoord.append(tuple(texcoord))
+        if self.pending_extra is not None:
+            self.pending_extra.append(self.extra)
 
     def end(self) -> tuple[int, int]:
         """Close the open primitive: (its mode, its vertex count), its edge flags in
@@ -246,7 +257,7 @@ class Vertices:
         if self.mode is None:
             raise GLError(GL_INVALID_OPERATION, "glEnd without glBegin")
         mode, self.mode = self.mode, None
-        count = len(self._color) - self._begin_count
+        count = len(self.pending_color) - self._begin_count
         self.last_edge_flags = self._vertex_edge_flags(count)
         return mode, count
 
@@ -262,26 +273,27 @@ class Vertices:
     @property
     def pending(self) -> int:
         """Vertices of closed (and the open) primitives not taken yet."""
-        return len(self._color)
+        return len(self.pending_color)
 
     def take(self, count: int) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, VertexExtras | None]:
         """The first ``count`` pending vertices as float32 arrays (position (n, 4), normal
         (n, 3), colour (n, 4), texcoord (n, 4)) and their GL 1.3-1.4 attributes (None:
         the current ones); they are no longer pending."""
-        p, n, c, t = self._position, self._normal, self._color, self._texcoord
+        p, n, c, t = self.pending_position, self.pending_normal, self.pending_color, self.pending_texcoord
+        everything = count == len(c)  # the usual case: no slices to copy
         arrays = (
-            np.array(p[: 4 * count], dtype=np.float32).reshape(-1, 4),
-            np.array(n[: 3 * count], dtype=np.float32).reshape(-1, 3),
-            _rows(c[:count], 4),
-            _rows(t[:count], 4),
+            _floats(p if everything else p[: 4 * count], 4),
+            _floats(n if everything else n[: 3 * count], 3),
+            _rows(c if everything else c[:count], 4),
+            _rows(t if everything else t[:count], 4),
         )
         extras = None
-        if self._extra is not None:
-            extras = VertexExtras.of_rows(self._extra[:count])
-            del self._extra[:count]
-        if count == len(c):
-            self._position, self._normal, self._color, self._texcoord = [], [], [], []
-            self._extra = None  # what follows has the current values until they change
+        if self.pending_extra is not None:
+            extras = VertexExtras.of_rows(self.pending_extra[:count])
+            del self.pending_extra[:count]
+        if everything:
+            self.pending_position, self.pending_normal, self.pending_color, self.pending_texcoord = [], [], [], []
+            self.pending_extra = None  # what follows has the current values until they change
         else:
             del p[: 4 * count], n[: 3 * count], c[:count], t[:count]
         self._begin_count = max(self._begin_count - count, 0)
@@ -290,9 +302,9 @@ class Vertices:
     def discard(self, count: int) -> None:
         """Forget the last ``count`` pending vertices (a primitive that draws nothing)."""
         if count:
-            del self._position[-4 * count:], self._normal[-3 * count:], self._color[-count:], self._texcoord[-count:]
-            if self._extra is not None:
-                del self._extra[-count:]
+            del self.pending_position[-4 * count:], self.pending_normal[-3 * count:], self.pending_color[-count:], self.pending_texcoord[-count:]
+            if self.pending_extra is not None:
+                del self.pending_extra[-count:]
 
     # -- client arrays ---------------------------------------------------------------
     def array_key(self, array: int) -> int | tuple[int, int]:
