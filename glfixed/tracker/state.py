@@ -89,8 +89,9 @@ class Tracker(FragmentOps):
         self.client_attributes = ClientAttribStack()
         self.commands: list[Clear | Draw | SwapBuffers] = []
         self._open: list[Draw] = []  # the batch being merged, not yet in commands
-        # the open run of glBegin/glEnd primitives: ((state, kind, matrices), index arrays, [vertex count])
-        self._immediate: tuple[tuple, list[np.ndarray], list[int]] | None = None
+        # the open run of glBegin/glEnd primitives: ((state, kind, matrices), [(index array,
+        # its first vertex)], [vertex count])
+        self._immediate: tuple[tuple, list[tuple[np.ndarray, int]], list[int]] | None = None
         self._shape_cache: dict[tuple, tuple] = {}
         self._shapes: dict[tuple, _Shape] = {}  # by the ids of their primitives
         self._snapshot: RenderState | None = None
@@ -353,7 +354,7 @@ class Tracker(FragmentOps):
             self._close_batch()  # what is open is older than this primitive's vertices
             run = self._immediate = ((state, kind, modelview, projection, texture), [], [0])
         first = run[2][0]
-        run[1].append(indices + np.uint32(first) if first else indices)
+        run[1].append((indices, first))  # offset when the run closes, all at once
         run[2][0] = first + count
 
     def draw_arrays(self, mode: int, position, normal=None, color=None, texcoord=None) -> None:
@@ -553,7 +554,13 @@ class Tracker(FragmentOps):
         (state, kind, modelview, projection, texture), parts, (count,) = self._immediate
         self._immediate = None
         position, normal, color, texcoord, _ = self.vertices.take(count)  # runs have no extras
-        indices = parts[0] if len(parts) == 1 else np.concatenate(parts)
+        base = parts[0][0]
+        if all(indices is base for indices, _ in parts):
+            # one primitive shape repeated (a strip per band): every offset in one pass
+            firsts = np.array([first for _, first in parts], dtype=np.uint32)
+            indices = (base[None, :] + firsts[:, None]).reshape(-1)
+        else:
+            indices = np.concatenate([indices + np.uint32(first) for indices, first in parts])
         self.commands.append(Draw(
             state=state, modelview=modelview, projection=projection, texture_matrix=texture,
             position=position, normal=normal, color=color, texcoord=texcoord,
