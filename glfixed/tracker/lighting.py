@@ -65,6 +65,8 @@ def lenient_color(pname: int, values, scalar: bool):
     """
     if scalar or pname not in COLOR_PARAMETERS:
         return values
+    if (type(values) is tuple or type(values) is list) and len(values) >= 4:
+        return values  # four values at least: nothing to add (_values reads them without numpy)
     flat = np.asarray(values, dtype=np.float64).reshape(-1)
     return np.append(flat, 1.0) if flat.size == 3 else flat
 

@@ -587,7 +587,8 @@ class Tracker(FragmentOps):
             while len(self._shapes) > 32:
                 self._shapes.pop(next(iter(self._shapes)))
         # the current normal matters only to primitives that have none of their own
-        key = (ids, shade == GL_FLAT, v.normal if shape.takes_normal else None, v.texcoord, v.color,
+        # (the shape, not its ids: hashed by identity, it stands for them while it lives)
+        key = (shape, shade == GL_FLAT, v.normal if shape.takes_normal else None, v.texcoord, v.color,
                self.raster[GL_POLYGON_MODE], self.overrides.wireframe, v.edge_flag, self.caps[GL_LINE_STIPPLE],
                v.extra)
         entry = self._shape_cache.get(key)
