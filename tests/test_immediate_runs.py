@@ -121,3 +121,75 @@ def test_display_lists_and_empty_primitives(ctx):
     assert len(draw.position) == 12 and draw.position[0, 0] == 0.0 and draw.position[6, 1] == 0.0
     np.testing.assert_array_equal(draw.indices[len(draw.indices) // 2:], assemble(GL_QUAD_STRIP, 6, GL_SMOOTH) + 6)
     assert ctx.tracker.vertices.pending == 0
+
+
+def _recorded(ctx, vertex) -> list[Draw]:
+    """A strip and a triangle fan (different index arrays in one run), with a secondary
+    colour set midway (GL 1.4 attributes from there on), each vertex given by ``vertex``."""
+    glBegin(GL_QUAD_STRIP)
+    for k, v in enumerate(_strip(0.0)):
+        glNormal3f(0.0, 0.6, 0.8 * k)
+        glColor3f(0.1 * k, 0.2, 0.3)
+        glTexCoord2f(0.5, 0.1 * k)
+        vertex(*v)
+    glEnd()
+    glBegin(GL_TRIANGLE_FAN)
+    for v in _strip(2.0, 2):
+        vertex(*v)
+    glEnd()
+    glBegin(GL_TRIANGLES)
+    vertex(0.0, 0.0, 0.25)
+    glSecondaryColor3f(0.5, 0.25, 0.125)
+    vertex(1.0, 0.0, 0.25)
+    vertex(0.0, 1.0, 0.25)
+    glEnd()
+    return _draws(ctx)
+
+
+def test_glvertex3f_records_what_the_general_vertex_path_records(ctx):
+    """glVertex3f appends to the pending vertices itself (the hot path); glVertex4f goes
+    through Vertices.vertex.  Both must record the same draws, field for field."""
+    ours = _recorded(ctx, glVertex3f)
+    other = glfixed.create_context(16, 16, backend="cpu")  # GL's defaults again
+    try:
+        other.make_current()
+        general = _recorded(other, lambda x, y, z: glVertex4f(x, y, z, 1.0))
+    finally:
+        other.release()
+        ctx.make_current()
+    assert len(ours) == len(general) == 2  # the strip and the fan one run; the triangle apart
+    for a, b in zip(ours, general):
+        for name in ("position", "normal", "color", "texcoord", "indices", "secondary_color"):
+            x, y = getattr(a, name), getattr(b, name)
+            assert (x is None) == (y is None), name
+            if x is not None:
+                assert x.dtype == y.dtype and np.array_equal(x, y), name
+    # the run's indices: the strip's, then the fan's moved past the strip's 6 vertices
+    assert np.array_equal(ours[0].indices, np.concatenate([assemble(GL_QUAD_STRIP, 6, GL_SMOOTH),
+                                                           assemble(GL_TRIANGLE_FAN, 4, GL_SMOOTH) + 6]))
+
+
+def test_repeated_primitives_get_their_offsets(ctx):
+    """A run of primitives with one index array (one band after another) is offset in one
+    pass: the same indices as assembling each band and moving it by the vertices before it."""
+    for band in range(4):
+        _quad_strip(_strip(float(band), 4))
+    (draw,) = _draws(ctx)
+    band = assemble(GL_QUAD_STRIP, 8, GL_SMOOTH)
+    assert draw.indices.dtype == np.uint32
+    assert np.array_equal(draw.indices, np.concatenate([band + 8 * k for k in range(4)]))
+
+
+def test_pending_vertices_convert_as_numpy_does():
+    """Vertices.take packs positions as doubles before the float32 cast: the same values
+    as numpy's own conversion of the list, for numbers of every kind glVertex takes."""
+    from glfixed.tracker.vertices import _floats
+
+    rng = np.random.default_rng(7)
+    values = [*rng.uniform(-1e4, 1e4, 4000).tolist(), 1e300, -1e300, 1e-320, 0.1, 3, 2**60, True,
+              np.float64(0.3), np.float32(0.7), np.int32(-5)]
+    values += [0.0] * (-len(values) % 4)
+    with np.errstate(over="ignore"):
+        expected = np.array(values, dtype=np.float32).reshape(-1, 4)
+        got = _floats(values, 4)
+    assert got.dtype == np.float32 and got.tobytes() == expected.tobytes()
