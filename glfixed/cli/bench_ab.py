@@ -1,7 +1,7 @@
 """Same-run A/B of a shader change on one ``make bench`` scene.
 
 Two glfixed sides draw the same scene in one process, timed in alternating batches as
-``make bench`` times its rows (:func:`glfixed.bench.alternate`): ``new`` compiles its
+``make bench`` times its rows (:func:`glfixed.cli.bench.alternate`): ``new`` compiles its
 programs from the shaders as they are, ``old`` from the same sources with text
 replacements (``--replace NEW OLD``, each NEW must occur in some source).  The ratio
 new/old is the median of the per-round ratios; on a shared machine a ratio within a few
@@ -16,7 +16,7 @@ import argparse
 import statistics
 
 from glfixed.backends import gpu
-from glfixed.bench import SIZE, GlfixedScene, alternate, ratio
+from glfixed.cli.bench import SIZE, GlfixedScene, alternate, ratio
 from glfixed.bench_scenes import Case
 
 
