@@ -25,7 +25,8 @@ import pytest
 
 import multitexture_scenes as ms
 from multitexture_scenes import Namespace, rgba_texels, setup, texture_2d
-from test_multitexture_images import Renderer, covered, mesa_direct
+from scene_images import SceneImages
+from test_multitexture_images import covered, mesa_direct
 
 MESA_TOL = {"atol": 1, "max_fraction": 0.001}
 CPU_TOL = {"atol": 2, "max_fraction": 0.005}
@@ -162,12 +163,12 @@ CASES = {
 
 @pytest.fixture(scope="module")
 def renderer():
-    r = Renderer()
+    r = SceneImages(ms.SIZE, CASES, ms.glfixed_namespace())
     yield r
     r.release()
 
 
-def _image(renderer: Renderer, backend: str, name: str) -> np.ndarray:
+def _image(renderer: SceneImages, backend: str, name: str) -> np.ndarray:
     return renderer.draw(backend, name, partial(CASES[name], renderer.g))
 
 
