@@ -148,3 +148,18 @@ def test_color_material_face_and_mode_read_back(gl):
     glColorMaterial(GL_BACK, GL_DIFFUSE)
     assert glGetIntegerv(GL_COLOR_MATERIAL_FACE) == GL_BACK
     assert glGetIntegerv(GL_COLOR_MATERIAL_PARAMETER) == GL_DIFFUSE
+
+
+def test_hints_are_validated_and_recorded(gl):
+    # GL_INVALID_ENUM for an unknown target or mode (the glHint page); the value reads back
+    glHint(GL_FRONT, GL_NICEST)
+    assert glGetError() == GL_INVALID_ENUM
+    glHint(GL_FOG_HINT, GL_FRONT)
+    assert glGetError() == GL_INVALID_ENUM
+    assert glGetIntegerv(GL_FOG_HINT) == GL_DONT_CARE
+    glPushAttrib(GL_HINT_BIT)
+    glHint(GL_FOG_HINT, GL_NICEST)
+    assert glGetIntegerv(GL_FOG_HINT) == GL_NICEST
+    glPopAttrib()
+    assert glGetIntegerv(GL_FOG_HINT) == GL_DONT_CARE
+    assert glGetError() == GL_NO_ERROR

@@ -101,8 +101,8 @@ def glPixelStoref(pname: int, param: float) -> None:
 
 @gl_command
 def glHint(target: int, mode: int) -> None:
-    """Accepted for compatibility; hints do not change glfixed's output."""
-    tracker().check_outside_begin_end("glHint")
+    """Recorded (glGet reads it back, GL_HINT_BIT saves it); hints do not change glfixed's output."""
+    tracker().set_hint(target, mode)
 
 
 @outside_begin_end

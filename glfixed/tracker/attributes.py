@@ -32,7 +32,7 @@ _GROUPS: dict[int, dict[str, tuple]] = {
                           "raster": (GL_BLEND_SRC, GL_BLEND_DST, GL_COLOR_CLEAR_VALUE,
                                      *defaults.ALPHA_TEST_DEFAULTS)},
     GL_FOG_BIT: {"caps": (GL_FOG,), "raster": tuple(defaults.FOG_DEFAULTS)},
-    GL_HINT_BIT: {},
+    GL_HINT_BIT: {"raster": tuple(defaults.HINT_DEFAULTS)},
     GL_TEXTURE_BIT: {"caps": (GL_TEXTURE_1D, GL_TEXTURE_2D, GL_TEXTURE_GEN_S, GL_TEXTURE_GEN_T,
                               GL_TEXTURE_GEN_R, GL_TEXTURE_GEN_Q), "textures": ()},
 }

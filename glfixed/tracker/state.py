@@ -41,6 +41,7 @@ class Tracker:
         self.raster[GL_POLYGON_MODE] = (GL_FILL, GL_FILL)
         self.raster.update(defaults.FOG_DEFAULTS)
         self.raster.update(defaults.ALPHA_TEST_DEFAULTS)
+        self.raster.update(defaults.HINT_DEFAULTS)
         self.pixel_store = {k: self.raster[k] for k in (
             GL_PACK_ALIGNMENT, GL_UNPACK_ALIGNMENT, GL_PACK_ROW_LENGTH, GL_UNPACK_ROW_LENGTH,
             GL_UNPACK_SKIP_ROWS, GL_UNPACK_SKIP_PIXELS, GL_PACK_SKIP_ROWS, GL_PACK_SKIP_PIXELS)}
@@ -172,6 +173,14 @@ class Tracker:
             value = values[0]
         self.raster[pname] = value
         self.changed()
+
+    def set_hint(self, target: int, mode: int) -> None:
+        self.check_outside_begin_end("glHint")
+        if target not in defaults.HINT_DEFAULTS:
+            raise GLError(GL_INVALID_ENUM, f"glHint: {int(target):#x} is not a hint target")
+        if mode not in defaults.HINT_MODES:
+            raise GLError(GL_INVALID_ENUM, f"glHint: {int(mode):#x} is not GL_FASTEST, GL_NICEST or GL_DONT_CARE")
+        self.raster[target] = int(mode)
 
     def set_alpha_func(self, func: int, ref: float) -> None:
         self.check_outside_begin_end("glAlphaFunc")
