@@ -163,3 +163,15 @@ def test_hints_are_validated_and_recorded(gl):
     glPopAttrib()
     assert glGetIntegerv(GL_FOG_HINT) == GL_DONT_CARE
     assert glGetError() == GL_NO_ERROR
+
+
+def test_drawing_arrays_without_the_vertex_array_draws_nothing(gl):
+    # no vertex array: no vertices, no error (GL 2.1 section 2.8, as Mesa does)
+    glColorPointer(4, GL_FLOAT, 0, np.full((3, 4), 0.5, np.float32))
+    glEnableClientState(GL_COLOR_ARRAY)
+    glDrawArrays(GL_TRIANGLES, 0, 3)
+    glDrawElements(GL_TRIANGLES, 3, GL_UNSIGNED_INT, np.arange(3, dtype=np.uint32))
+    assert glGetError() == GL_NO_ERROR
+    assert gl.tracker.take_commands() == []
+    glDrawArrays(0x99, 0, 3)  # the mode is still checked
+    assert glGetError() == GL_INVALID_ENUM

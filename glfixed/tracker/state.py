@@ -261,6 +261,8 @@ class Tracker:
         self.check_outside_begin_end("glDrawArrays/glDrawElements")
         if mode not in VERTICES_PER_PRIMITIVE:
             raise GLError(GL_INVALID_ENUM, f"not a primitive mode: {int(mode):#x}")
+        if GL_VERTEX_ARRAY not in self.vertices.enabled_arrays:
+            return  # no vertices: nothing is drawn, and it is no error (GL 2.1 section 2.8; Mesa)
         position, normal, color, texcoord = self.vertices.gather(indices)
         # a display list keeps the array contents of compile time (GL 2.1 section 5.4)
         if not self.lists.intercept(self._emit, (mode, position, normal, color, texcoord)):
