@@ -121,12 +121,13 @@ class Vertices:
     # -- client arrays ---------------------------------------------------------------
     def set_pointer(self, array: int, size: int, type_: int, stride: int, pointer) -> None:
         sizes, types = _ARRAY_RULES[array]
+        # Mesa's order (GL does not rank errors): the stride, the type, the size
+        if stride < 0:
+            raise GLError(GL_INVALID_VALUE, "negative stride")
         if type_ not in types:
             raise GLError(GL_INVALID_ENUM, f"array type {int(type_):#x} not allowed here")
         if size not in sizes:
             raise GLError(GL_INVALID_VALUE, f"array size {size} not allowed here")
-        if stride < 0:
-            raise GLError(GL_INVALID_VALUE, "negative stride")
         self.arrays[array] = ClientArray(size, type_, stride, _as_bytes(pointer))
 
     def enable_array(self, array: int, on: bool) -> None:
