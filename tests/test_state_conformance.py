@@ -175,3 +175,16 @@ def test_drawing_arrays_without_the_vertex_array_draws_nothing(gl):
     assert gl.tracker.take_commands() == []
     glDrawArrays(0x99, 0, 3)  # the mode is still checked
     assert glGetError() == GL_INVALID_ENUM
+
+
+def test_pointer_errors_in_mesas_order(gl):
+    # GL does not rank errors; Mesa checks a gl*Pointer's stride before its type before its size
+    glColorPointer(3, 0x1234, -1, bytes(64))
+    assert glGetError() == GL_INVALID_VALUE
+    glColorPointer(5, 0x1234, 0, bytes(64))
+    assert glGetError() == GL_INVALID_ENUM
+
+
+def test_call_lists_with_negative_n_is_invalid_value(gl):
+    glCallLists(-1, GL_UNSIGNED_BYTE, bytes(4))
+    assert glGetError() == GL_INVALID_VALUE

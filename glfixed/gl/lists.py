@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from glfixed.constants import GL_INVALID_ENUM, GL_UNSIGNED_BYTE, GL_UNSIGNED_INT, GL_UNSIGNED_SHORT, GL_INT, GL_BYTE, GL_SHORT
+from glfixed.constants import GL_INVALID_ENUM, GL_INVALID_VALUE, GL_UNSIGNED_BYTE, GL_UNSIGNED_INT, GL_UNSIGNED_SHORT, GL_INT, GL_BYTE, GL_SHORT
 from glfixed.errors import GLError
 from glfixed.gl._current import gl_command, outside_begin_end, tracker
 from glfixed.tracker.display_lists import MAX_LIST_NESTING
@@ -71,6 +71,8 @@ def glCallList(list: int) -> None:  # noqa: A002
 @gl_command
 def glCallLists(n: int, type: int, lists) -> None:  # noqa: A002
     """Run ``n`` lists whose names (plus glListBase) are in ``lists`` of ``type``."""
+    if int(n) < 0:
+        raise GLError(GL_INVALID_VALUE, f"glCallLists: n = {int(n)} is negative")
     if type not in _NAME_TYPES:
         raise GLError(GL_INVALID_ENUM, f"glCallLists: type {int(type):#x}")
     if isinstance(lists, (bytes, bytearray)):
