@@ -2,6 +2,7 @@
 
     python -m fuzz --seconds 600              # open-ended: batches of sequences until the time is up
     python -m fuzz --seed 7 --examples 400    # one batch, replayable: the same seed gives the same sequences
+    python -m fuzz --replay seq.txt           # one sequence, written as a mismatch prints it
 
 Every batch prints its seed.  A mismatch no rule explains is shrunk by
 hypothesis and printed as a runnable program (also written to ``--out``); the
@@ -67,8 +68,8 @@ def search(runner, seed: int, examples: int, stats: Stats, max_items: int = 14) 
         verdict = runner.run(calls)
         stats.sequences += 1
         stats.calls += len(verdict.steps)
-        if verdict.rule is not None:
-            stats.rules[str(verdict.rule)] += 1
+        for _, rule in verdict.explained:
+            stats.rules[str(rule)] += 1
         if verdict.failed:
             stats.failure = verdict
             m = verdict.mismatch
@@ -95,6 +96,21 @@ def report(verdict, seed: int, examples: int, out: Path, backend: str) -> None:
     print(f"written to {path}; replay the search: python -m fuzz --seed {seed} --examples {examples}")
 
 
+def replay(runner, path: Path, backend: str) -> int:
+    from fuzz.replay import parse
+    from fuzz.snippet import render
+
+    verdict = runner.run(parse(path.read_text()))
+    for mismatch, rule in verdict.explained:
+        print(f"explained by {rule}: {mismatch.what}")
+    if verdict.failed:
+        print(render(verdict, backend))
+        print(f"MISMATCH: {verdict.mismatch.what}")
+        return 1
+    print("no mismatch")
+    return 0
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="python -m fuzz", description=__doc__.splitlines()[0])
     parser.add_argument("--seconds", type=float, default=0.0, help="search until this much time has passed")
@@ -102,11 +118,14 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--examples", type=int, default=300, help="sequences per batch")
     parser.add_argument("--backend", default="egl", help="glfixed's backend: egl or osmesa (default egl)")
     parser.add_argument("--out", type=Path, default=Path("out/fuzz"), help="where mismatch programs go")
+    parser.add_argument("--replay", type=Path, help="run the one sequence written in this file")
     args = parser.parse_args(argv)
 
     from fuzz.runner import Runner
 
     runner = Runner(args.backend)
+    if args.replay is not None:
+        return replay(runner, args.replay, args.backend)
     seed = args.seed if args.seed is not None else int(time.time()) % 1_000_000
     start = time.perf_counter()
     try:

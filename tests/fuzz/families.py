@@ -34,7 +34,7 @@ from hypothesis import strategies as st
 
 from fuzz.model import Call, Command, Data, Family
 from fuzz.values import (
-    E, Color3, Enum, NON_FINITE, arg, color4, enum_arg, enums, real, unit, vec, wrong_enums,
+    E, Color3, Enum, NON_FINITE, arg, color4, enum_arg, enums, pick, real, unit, vec, wrong_enums,
 )
 from glfixed import constants as C
 
@@ -56,7 +56,7 @@ def cmd(name: str, *args: st.SearchStrategy, in_begin: bool = False, mesa: str |
 def alt(name: str, *forms: st.SearchStrategy[tuple], in_begin: bool = False, mesa: str | None = None,
         glfixed: str | None = None) -> Command:
     """A command whose argument tuples come from one of several forms (one per pname, say)."""
-    return Command(name, st.one_of(*forms), in_begin=in_begin, mesa=mesa, glfixed=glfixed)
+    return Command(name, pick(*forms), in_begin=in_begin, mesa=mesa, glfixed=glfixed)
 
 
 def rare(common: st.SearchStrategy, unusual: st.SearchStrategy, odds: int = 8) -> st.SearchStrategy:
@@ -170,12 +170,12 @@ _int_color = vec(4, arg(st.integers(-(2**31), 2**31 - 1), boundary=(0, 2**31 - 1
 
 
 def _light_vectors(color, position, direction, scalar_tuple):
-    return st.one_of(
+    return pick(
         st.tuples(light, enums("GL_AMBIENT", "GL_DIFFUSE", "GL_SPECULAR"), color),
         st.tuples(light, enums("GL_POSITION"), position),
         st.tuples(light, enums("GL_SPOT_DIRECTION"), direction),
         *[st.tuples(light, enums(p), v.map(lambda x: (x,))) for p, v in scalar_tuple.items()],
-        st.tuples(light, st.sampled_from(_not_light_pnames), color4()),
+        st.tuples(light, st.sampled_from(_not_light_pnames), color),
     )
 
 
@@ -252,7 +252,7 @@ CAPABILITIES = (
     "GL_SCISSOR_TEST", "GL_STENCIL_TEST", "GL_MULTISAMPLE", "GL_AUTO_NORMAL",
 )
 #: weighted towards the capabilities that change the picture
-_cap = st.one_of(
+_cap = pick(
     enums("GL_LIGHTING", "GL_LIGHT0", "GL_LIGHT1", "GL_COLOR_MATERIAL", "GL_TEXTURE_2D", "GL_DEPTH_TEST",
           "GL_CULL_FACE", "GL_BLEND", "GL_FOG", "GL_ALPHA_TEST", "GL_NORMALIZE"),
     enum_arg(*CAPABILITIES),
@@ -462,10 +462,10 @@ TEXTURES = Family(
             mesa="delete_textures", glfixed="delete_textures"),
         cmd("glBindTexture", target, texture_name),
         cmd("glIsTexture", arg(st.integers(0, 7))),
-        Command("glTexImage2D", _tex_image_2d()),
-        Command("glTexImage1D", _tex_image_1d()),
-        Command("glTexSubImage2D", _tex_sub_image_2d()),
-        Command("glTexSubImage1D", _tex_sub_image_1d()),
+        Command("glTexImage2D", _tex_image_2d(), mesa="raw_image"),
+        Command("glTexImage1D", _tex_image_1d(), mesa="raw_image"),
+        Command("glTexSubImage2D", _tex_sub_image_2d(), mesa="raw_image"),
+        Command("glTexSubImage1D", _tex_sub_image_1d(), mesa="raw_image"),
         cmd("glGenerateMipmap", target),
     ),
     touches="TEXTURE_BINDING_1D/2D, the objects' images (glGetTexLevelParameter), glIsTexture",
@@ -550,7 +550,8 @@ def _pointer(sizes: st.SearchStrategy | None, types: tuple[str, ...], lo: float,
 
 @st.composite
 def _draw_range(draw):
-    first = draw(arg(st.integers(0, ARRAY_VERTICES - 1), invalid=(-1,)))
+    # no negative first: GL 2.1 does not make it an error and Mesa reads before the array
+    first = draw(st.integers(0, ARRAY_VERTICES - 1))
     count = draw(arg(st.integers(0, ARRAY_VERTICES - max(first, 0)), invalid=(-1,)))
     return draw(primitive), first, count
 
@@ -617,7 +618,7 @@ DISPLAY_LISTS = Family(
 _ATTRIB_BITS = ("GL_CURRENT_BIT", "GL_POINT_BIT", "GL_LINE_BIT", "GL_POLYGON_BIT", "GL_LIGHTING_BIT",
                 "GL_DEPTH_BUFFER_BIT", "GL_VIEWPORT_BIT", "GL_TRANSFORM_BIT", "GL_ENABLE_BIT", "GL_COLOR_BUFFER_BIT",
                 "GL_FOG_BIT", "GL_HINT_BIT", "GL_TEXTURE_BIT", "GL_LIST_BIT", "GL_PIXEL_MODE_BIT")
-_attrib_mask = st.one_of(
+_attrib_mask = pick(
     enums(*_ATTRIB_BITS),
     st.lists(enums(*_ATTRIB_BITS), min_size=2, max_size=4).map(
         lambda bits: Enum(int(np.bitwise_or.reduce([int(b) for b in bits])), " | ".join(b.name for b in bits))),

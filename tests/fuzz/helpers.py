@@ -42,7 +42,9 @@ def data(dtype: str, shape: tuple[int, ...], seed: int, lo: float = 0.0, hi: flo
 
 
 def is_mesa(fn) -> bool:
-    return type(fn).__module__.startswith("OpenGL")
+    """Whether ``fn`` is PyOpenGL's (a wrapper object or one of its Python functions) rather than glfixed's."""
+    module = getattr(fn, "__module__", None) or type(fn).__module__
+    return module.startswith("OpenGL") or type(fn).__module__.startswith("OpenGL")
 
 
 @functools.cache
@@ -104,6 +106,29 @@ def get(fn, *args):
         return _raw_query(fn, args, name)
     _sizes[key] = 0 if name.startswith("glIs") else int(np.size(result))
     return result
+
+
+def fast_query(fn, args: tuple):
+    """A closure that repeats the query ``fn(*args)`` straight through the C entry point, once
+    :func:`get` has learnt how many values it returns (None until then)."""
+    name = _name(fn)
+    key = (name, *map(int, args))
+    n = _sizes.get(key)
+    if n is None:
+        return None
+    entry, cargs = _entry(name), [_c(a) for a in args]
+    if n == 0:
+        return lambda: bool(entry(*cargs))
+    kind = (ctypes.c_double if name.endswith(("dv", "Doublev")) else ctypes.c_float if name.endswith(("fv", "Floatv"))
+            else ctypes.c_ubyte if name.endswith("Booleanv") else ctypes.c_int)
+    buffer = (kind * 16)()
+    view = np.frombuffer(buffer, dtype=np.dtype(kind))
+
+    def query():
+        entry(*cargs, buffer)
+        return view[:n].copy()
+
+    return query
 
 
 def _name(fn) -> str:
@@ -241,3 +266,12 @@ def read_image(width: int, height: int) -> bytes:
 
 def mesa_error() -> int:
     return int(_entry("glGetError")())
+
+
+def raw_image(fn, *args):
+    """glTexImage*/glTexSubImage* through the C entry point on Mesa: PyOpenGL's image wrappers
+    set GL_PACK_ALIGNMENT (and more) themselves before each call, which is PyOpenGL's doing, not GL's."""
+    if not is_mesa(fn):
+        return fn(*args)
+    pixels = None if args[-1] is None else np.ascontiguousarray(args[-1])  # alive until the call returns
+    return _raw(fn)(*args[:-1], None if pixels is None else ctypes.c_void_p(pixels.ctypes.data))

@@ -58,10 +58,26 @@ def _draw_states(evidence):
 
 
 # -- GL leaves it unspecified ---------------------------------------------------------------------------
+_FLOAT_TWIN = {"glGetIntegerv": "glGetFloatv", "glGetBooleanv": "glGetFloatv", "glGetDoublev": "glGetFloatv",
+               "glGetLightiv": "glGetLightfv", "glGetTexGeniv": "glGetTexGenfv", "glGetTexGendv": "glGetTexGenfv",
+               "glGetTexEnviv": "glGetTexEnvfv", "glGetTexParameteriv": "glGetTexParameterfv"}
+
+
 def _unspecified_non_finite(mismatch, evidence) -> bool:
-    """GL 2.1 section 2.1.1: a value that is not a floating-point number gives unspecified results."""
-    if mismatch.kind in ("state", "result", "image"):
-        return any(_non_finite(s.call.args) for s in evidence.steps if _succeeded(s))
+    """GL 2.1 section 2.1.1: a value that is not a floating-point number gives unspecified results.
+
+    A query is exempt when what it reads is not finite (on either side, or in the
+    float query of the same state); a picture when something drawn was not.
+    """
+    if mismatch.kind in ("state", "result"):
+        if _non_finite(mismatch.glfixed) or _non_finite(mismatch.mesa):
+            return True
+        twin = _FLOAT_TWIN.get(mismatch.call.name)
+        return twin is not None and any(
+            _non_finite(s.glfixed.result) or _non_finite(s.mesa.result)
+            for s in evidence.steps if s.call.name == twin and s.call.args == mismatch.call.args)
+    if mismatch.kind == "image":
+        return any(_non_finite(c) for c in evidence.commands)
     return False
 
 
@@ -126,6 +142,134 @@ GENERATE_MIPMAP_FILTER = Rule(
     "README Known limits; SEMANTICS.md section 6", _generated_mipmaps)
 
 
+# -- where glfixed follows the reference pages and Mesa does not (README "Known limits") -----------------
+_VECTOR_PNAMES = {C.GL_AMBIENT, C.GL_DIFFUSE, C.GL_SPECULAR, C.GL_EMISSION, C.GL_AMBIENT_AND_DIFFUSE, C.GL_POSITION,
+                  C.GL_SPOT_DIRECTION, C.GL_COLOR_INDEXES, C.GL_LIGHT_MODEL_AMBIENT, C.GL_FOG_COLOR,
+                  C.GL_TEXTURE_ENV_COLOR, C.GL_OBJECT_PLANE, C.GL_EYE_PLANE}
+_SCALAR_FORMS = {"glLightf", "glLighti", "glLightModelf", "glLightModeli", "glMaterialf", "glMateriali", "glFogf",
+                 "glFogi", "glTexEnvf", "glTexEnvi", "glTexGenf", "glTexGeni", "glTexGend"}
+
+
+def _scalar_form(mismatch, evidence) -> bool:
+    """glLightf(GL_DIFFUSE, x) and the like: the reference pages accept only single-valued pnames in the
+    scalar forms (GL_INVALID_ENUM otherwise); Mesa takes (x, 0, 0, 0), or for glMaterial reads past x."""
+    call = mismatch.call
+    return (mismatch.kind == "error" and call is not None and call.name in _SCALAR_FORMS
+            and any(int(a) in _VECTOR_PNAMES for a in call.args[:-1] if isinstance(a, int))
+            and mismatch.glfixed == C.GL_INVALID_ENUM and mismatch.mesa == C.GL_NO_ERROR)
+
+
+_MATRICES = {C.GL_MODELVIEW_MATRIX, C.GL_PROJECTION_MATRIX, C.GL_TEXTURE_MATRIX}
+_ROUNDED = {("glGetLightiv", p) for p in (C.GL_POSITION, C.GL_SPOT_DIRECTION, C.GL_SPOT_EXPONENT, C.GL_SPOT_CUTOFF,
+                                           C.GL_CONSTANT_ATTENUATION, C.GL_LINEAR_ATTENUATION,
+                                           C.GL_QUADRATIC_ATTENUATION)}
+_ROUNDED |= {("glGetTexGeniv", p) for p in (C.GL_OBJECT_PLANE, C.GL_EYE_PLANE)}
+
+
+def _integer_rounding(mismatch, evidence) -> bool:
+    """The integer query rounds (GL 2.1 6.1.2, the glGetLight page) where Mesa maps a matrix to the integer
+    range or truncates: checked value by value against the float query of the same state."""
+    call = mismatch.call
+    if mismatch.kind not in ("state", "result") or call is None:
+        return False
+    if call.name == "glGetIntegerv" and int(call.args[0]) in _MATRICES:
+        float_query, mesa_int = "glGetFloatv", _mesa_float_to_int
+    elif (call.name, int(call.args[-1])) in _ROUNDED:
+        float_query, mesa_int = call.name.replace("iv", "fv"), np.trunc
+    else:
+        return False
+    floats = [s for s in evidence.steps if s.call.name == float_query and s.call.args == call.args and not s.glfixed.error]
+    if not floats or floats[-1].glfixed.result is None:
+        return False
+    f = np.asarray(floats[-1].glfixed.result, dtype=np.float64).reshape(-1)
+    g = np.asarray(mismatch.glfixed, dtype=np.float64).reshape(-1)
+    m = np.asarray(mismatch.mesa, dtype=np.float64).reshape(-1)[: g.size]
+    spec = np.sign(f) * np.floor(np.abs(f) + 0.5)
+    # Mesa's own floats may differ from glfixed's in the last bits: a few units of the mapped range
+    return g.shape == f.shape and np.array_equal(g, spec) and np.allclose(m, mesa_int(f), rtol=0, atol=4096)
+
+
+def _mesa_float_to_int(f: np.ndarray) -> np.ndarray:
+    scaled = np.trunc(f.astype(np.float32).astype(np.float64) * (2**31 - 1))
+    return np.where((scaled > 2**31 - 1) | (scaled < -(2**31)), -(2**31), scaled)
+
+
+def _empty_level_format(mismatch, evidence) -> bool:
+    """GL 2.1 (table 6.20) gives an empty level GL_TEXTURE_INTERNAL_FORMAT 1; Mesa answers GL_RGBA, GL 3.0's value."""
+    call = mismatch.call
+    return (mismatch.kind in ("state", "result") and call is not None
+            and call.name.startswith("glGetTexLevelParameter") and int(call.args[-1]) == C.GL_TEXTURE_INTERNAL_FORMAT
+            and float(np.asarray(mismatch.glfixed).reshape(-1)[0]) == 1.0
+            and float(np.asarray(mismatch.mesa).reshape(-1)[0]) == C.GL_RGBA)
+
+
+EMPTY_LEVEL_INTERNAL_FORMAT = Rule(
+    "an empty texture level's GL_TEXTURE_INTERNAL_FORMAT is 1 (GL 2.1 table 6.20); Mesa answers GL_RGBA (GL 3.0)",
+    "README Known limits; GL 2.1 table 6.20", _empty_level_format)
+def _booleans(mismatch, evidence) -> bool:
+    """A GLboolean given as 2 (glDepthMask(2)): GL reads booleans back as 1 (GL 2.1 6.1.2); Mesa keeps the byte."""
+    if mismatch.kind not in ("state", "result"):
+        return False
+    g = np.asarray(mismatch.glfixed, dtype=np.float64).reshape(-1)
+    m = np.asarray(mismatch.mesa, dtype=np.float64).reshape(-1)
+    return (g.shape == m.shape and bool(np.all(np.isin(g, (0.0, 1.0)))) and bool(np.all((g != 0) == (m != 0)))
+            and any(a not in (0, 1) for s in evidence.steps if s.call.name in _BOOLEAN_COMMANDS for a in s.call.args))
+
+
+_BOOLEAN_COMMANDS = {"glDepthMask", "glColorMask", "glEdgeFlag"}
+BOOLEANS_READ_AS_ONE = Rule(
+    "a GLboolean other than 0 or 1 reads back as 1 (GL 2.1 section 6.1.2); Mesa keeps the byte it was given",
+    "README Known limits; GL 2.1 section 6.1.2", _booleans)
+SCALAR_FORM_VECTOR_PNAME = Rule(
+    "scalar forms (glLightf, glFogi, glTexEnvf ...) reject vector pnames; Mesa pads the value with zeros",
+    "README Known limits; the glLight, glLightModel, glMaterial, glFog, glTexEnv, glTexGen pages", _scalar_form)
+INTEGER_QUERIES_ROUND = Rule(
+    "integer queries of matrices, light positions/directions/scalars and texgen planes round to the nearest "
+    "integer; Mesa maps matrices like colours and truncates the rest",
+    "README Known limits; GL 2.1 section 6.1.2, the glGetLight page", _integer_rounding)
+
+
+_ATTRIBUTES = ("glColor", "glNormal", "glTexCoord", "glMaterial")
+
+
+def _vertex_format_grows(mismatch, evidence) -> bool:
+    """Mesa 22.3.6 bug (measured): while a list compiles in GL_COMPILE_AND_EXECUTE, a primitive whose
+    vertex format grows after its first vertex (a glVertex with more components, or an attribute the
+    list had not used yet) loses the error recorded inside glBegin/glEnd, and after one with an
+    attribute trailing its last vertex the next command records GL_INVALID_OPERATION."""
+    if mismatch.kind != "error" or mismatch.index is None:
+        return False
+    executing = grew = inside = False
+    seen: set[str] = set()
+    size = vertices = 0
+    for step in evidence.steps[: mismatch.index + 1]:
+        name, ok = step.call.name, step.glfixed.error == 0
+        if name == "glNewList" and ok:
+            executing, grew, seen, size = int(step.call.args[1]) == C.GL_COMPILE_AND_EXECUTE, False, set(), 0
+        elif name == "glEndList" and ok:
+            executing = False
+        elif not executing:
+            continue
+        elif name == "glBegin":
+            inside, vertices = True, 0
+        elif name == "glEnd":
+            inside = False
+        elif name.startswith("glVertex"):
+            n = int(name[len("glVertex")])
+            grew |= inside and vertices > 0 and n > size
+            size, vertices = max(size, n), vertices + 1
+        elif name.startswith(_ATTRIBUTES):
+            kind = next(a for a in _ATTRIBUTES if name.startswith(a))
+            grew |= inside and vertices > 0 and kind not in seen
+            seen.add(kind)
+    return executing and grew
+
+
+COMPILE_AND_EXECUTE_FORMAT_GROWTH = Rule(
+    "Mesa 22.3.6 bug: in GL_COMPILE_AND_EXECUTE, a primitive whose vertex format grows after its first "
+    "vertex upsets the error flag", "README Known limits (measured)", _vertex_format_grows)
+
+
 # -- temporary: fixed on other branches (delete at merge) ------------------------------------------------
 def _lenient_colors(mismatch, evidence) -> bool:
     if mismatch.kind != "error" or mismatch.call is None:
@@ -146,6 +290,31 @@ def _color_material_at_draw(mismatch, evidence) -> bool:
     return mismatch.kind == "image"
 
 
+def _enabled_at_some_point(evidence, caps: set[int]) -> bool:
+    return any(int(s.call.args[0]) in caps for s in _steps_named(evidence, "glEnable"))
+
+
+_INERT = {C.GL_POINT_SMOOTH, C.GL_LINE_SMOOTH, C.GL_POLYGON_SMOOTH, C.GL_DITHER, C.GL_MULTISAMPLE, C.GL_AUTO_NORMAL}
+_BEING_IMPLEMENTED = {C.GL_SCISSOR_TEST, C.GL_STENCIL_TEST, C.GL_POLYGON_OFFSET_FILL, C.GL_LINE_STIPPLE,
+                      C.GL_POLYGON_STIPPLE}
+
+RECORDED_WITHOUT_EFFECT = Rule(
+    "smoothing, dithering, multisampling and GL_AUTO_NORMAL are recorded but do not change glfixed's picture",
+    "README Known limits", lambda m, e: m.kind == "image" and _enabled_at_some_point(e, _INERT))
+TEMPORARY_INERT_TESTS = Rule(
+    "the scissor and stencil tests, polygon offset and stipples are recorded without effect on this branch",
+    "issue 9 item 3, branches 'buffers' and 'geom'; README Known limits",
+    lambda m, e: m.kind == "image" and _enabled_at_some_point(e, _BEING_IMPLEMENTED), temporary=True)
+
+
+def _polygon_mode(mismatch, evidence) -> bool:
+    return mismatch.kind == "image" and any(
+        int(s.call.args[1]) != C.GL_FILL for s in _steps_named(evidence, "glPolygonMode"))
+
+
+TEMPORARY_POLYGON_MODE = Rule(
+    "glPolygonMode per face, drawing polygons' own edges (glfixed today: the front mode for all, triangle edges)",
+    "issue 9 item 2, branch 'geom'; README Known limits", _polygon_mode, temporary=True)
 TEMPORARY_LENIENT_COLORS = Rule(
     "three-value colours to glLight/glMaterial/glLightModel are taken as (r, g, b, 1)",
     "issue 9 item 7, branch 'names'", _lenient_colors, temporary=True)
@@ -156,7 +325,9 @@ TEMPORARY_COLOR_MATERIAL_AT_DRAW = Rule(
 #: every exemption there is
 RULES: tuple[Rule, ...] = (
     NON_FINITE, SHININESS_ZERO, COLOR_MATERIAL_BACK, FOG_BEFORE_CLAMP, GENERATE_MIPMAP_FILTER,
-    TEMPORARY_LENIENT_COLORS, TEMPORARY_COLOR_MATERIAL_AT_DRAW,
+    SCALAR_FORM_VECTOR_PNAME, INTEGER_QUERIES_ROUND, EMPTY_LEVEL_INTERNAL_FORMAT, BOOLEANS_READ_AS_ONE,
+    RECORDED_WITHOUT_EFFECT, COMPILE_AND_EXECUTE_FORMAT_GROWTH,
+    TEMPORARY_LENIENT_COLORS, TEMPORARY_COLOR_MATERIAL_AT_DRAW, TEMPORARY_POLYGON_MODE, TEMPORARY_INERT_TESTS,
 )
 
 

@@ -18,7 +18,6 @@ it, none over 3, as the image tests).
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -33,7 +32,7 @@ from fuzz.values import E, Enum
 from glfixed import constants as C
 from glfixed.testing import compare_images
 
-WIDTH, HEIGHT = 32, 24
+WIDTH, HEIGHT = 31, 23  # odd: NDC 0 lands on a pixel centre, not on the edge between two
 
 #: what every sequence starts with: the viewport a window system sets (Mesa's surfaceless
 #: context starts at 0 x 0), a cleared framebuffer, and client arrays with data behind them
@@ -80,11 +79,22 @@ class Step:
 @dataclass
 class Mismatch:
     kind: str  # "raised", "error", "result", "state", "image"
-    what: str
     index: int | None = None  # the step
     call: Call | None = None
     glfixed: object = None
     mesa: object = None
+    detail: str = ""
+
+    @property
+    def what(self) -> str:
+        """The mismatch in words (built on demand: most mismatches a rule explains are never shown)."""
+        if self.kind == "raised":
+            return f"{self.call!r}: glfixed raised {self.glfixed}"
+        if self.kind == "error":
+            return f"glGetError after {self.call!r}: glfixed {_err(self.glfixed)}, Mesa {_err(self.mesa)}"
+        if self.kind in ("state", "result"):
+            return f"{self.call!r} returned {_show(self.glfixed)} on glfixed, {_show(self.mesa)} on Mesa"
+        return self.detail
 
 
 @dataclass
@@ -92,18 +102,33 @@ class Evidence:
     """What the rules may look at."""
 
     steps: list[Step]
+    #: the draws glfixed handed its backend
     draws: list = field(default_factory=list)
+    #: every command (draws and clears) glfixed handed its backend
+    commands: list = field(default_factory=list)
 
 
 @dataclass
 class Verdict:
+    """The first mismatch no rule explains (None: none), and the explained ones met before it.
+
+    An explained mismatch of a query changes no state, so the comparison goes on
+    after it; one of a call that changes state (an error where the other side had
+    none) ends the comparison there: what follows would inherit the difference.
+    """
+
     steps: list[Step]
     mismatch: Mismatch | None = None
-    rule: Rule | None = None
+    explained: list[tuple[Mismatch, Rule]] = field(default_factory=list)
 
     @property
     def failed(self) -> bool:
-        return self.mismatch is not None and self.rule is None
+        return self.mismatch is not None
+
+    @property
+    def rule(self) -> Rule | None:
+        """The rule of the last explained mismatch (None if there was none)."""
+        return self.explained[-1][1] if self.explained else None
 
 
 # -- comparing values ---------------------------------------------------------------------------
@@ -131,7 +156,21 @@ def _float_close(a: np.ndarray, b: np.ndarray, scale_floor: float = 1.0) -> bool
     return bool(np.all(same | (np.abs(a - b) <= 1e-5 * scale)))
 
 
+def _plain(result):
+    """A cheap exact key for the common case: numbers as a tuple of Python floats (None: not plain)."""
+    if isinstance(result, (bool, int, float)):
+        return (float(result),)
+    if isinstance(result, np.ndarray) and result.size <= 16 and not isinstance(result, Unsized):
+        return tuple(result.astype(np.float64).reshape(-1).tolist())
+    if isinstance(result, np.generic):
+        return (float(result),)
+    return None
+
+
 def results_match(name: str, glfixed, mesa) -> bool:
+    fast_a, fast_b = _plain(glfixed), _plain(mesa)
+    if fast_a is not None and fast_a == fast_b:
+        return True
     a, b = _values(glfixed), _values(mesa)
     if a is None or b is None:
         return a is None and b is None
@@ -143,7 +182,10 @@ def results_match(name: str, glfixed, mesa) -> bool:
         return bool(np.all(np.abs(a - b) <= 1.0 / 255.0 + 1e-6))
     if name.endswith(("fv", "dv", "Floatv", "Doublev")):
         return _float_close(a, b)
-    return bool(np.array_equal(a, b))
+    # colours and normals mapped to the integer range carry single-precision rounding: beyond
+    # 2^16 the two sides agree to 2^-22 of the value; smaller integers exactly
+    big = np.maximum(np.abs(a), np.abs(b)) > 2**16
+    return bool(np.all(np.where(big, np.abs(a - b) <= 2.0**-22 * np.abs(b) + 1, a == b)))
 
 
 def _show(value) -> str:
@@ -205,33 +247,37 @@ class Runner:
 
     def run(self, calls: list[Call]) -> Verdict:
         steps, glfixed_image = self._glfixed_steps(calls)
-        with self.glfixed.session():
-            draws = self.glfixed.draws()
+        draws, commands = self.glfixed.draws(), self.glfixed.commands()
         mesa_image = self._mesa_steps(steps)
         verdict = Verdict(steps)
-        verdict.mismatch = self._first_mismatch(steps, glfixed_image, mesa_image)
-        if verdict.mismatch is not None:
-            verdict.rule = explain(verdict.mismatch, Evidence(steps, draws))
+        evidence = Evidence(steps, draws, commands)
+        for mismatch in self._mismatches(steps, glfixed_image, mesa_image):
+            rule = explain(mismatch, evidence)
+            if rule is None:
+                verdict.mismatch = mismatch
+                break
+            verdict.explained.append((mismatch, rule))
+            if mismatch.kind in ("error", "raised", "image"):
+                break  # the two sides have parted: nothing after this compares
         return verdict
 
-    def _first_mismatch(self, steps: list[Step], glfixed_image, mesa_image) -> Mismatch | None:
+    def _mismatches(self, steps: list[Step], glfixed_image, mesa_image):
+        """Every mismatch, in protocol order (the caller stops where it must)."""
         for i, step in enumerate(steps):
             g, m = step.glfixed, step.mesa
-            kind = "state" if step.phase == "query" else "result"
             if g.raised is not None:
-                return Mismatch("raised", f"glfixed raised {g.raised}", i, step.call, g.raised, m.raised)
+                yield Mismatch("raised", i, step.call, g.raised, m.raised)
+                continue
             if g.error != m.error:
-                return Mismatch("error", f"glGetError after {step.call!r}: glfixed {_err(g.error)}, Mesa {_err(m.error)}",
-                                i, step.call, g.error, m.error)
+                yield Mismatch("error", i, step.call, g.error, m.error)
+                continue
             if step.call.name in RESULT_NOT_COMPARED or g.error or not step.ask:
                 continue
             if not results_match(step.call.name, g.result, m.result):
-                return Mismatch(kind, f"{step.call!r} returned {_show(g.result)} on glfixed, {_show(m.result)} on Mesa",
-                                i, step.call, g.result, m.result)
+                yield Mismatch("state" if step.phase == "query" else "result", i, step.call, g.result, m.result)
         diff = compare_images(mesa_image, glfixed_image, atol=1, max_fraction=0.001, max_abs=3)
         if not diff.passed:
-            return Mismatch("image", f"images differ: {diff.summary()}", None, None, glfixed_image, mesa_image)
-        return None
+            yield Mismatch("image", None, None, glfixed_image, mesa_image, detail=f"images differ: {diff.summary()}")
 
 
 def _err(code: int | None) -> str:
@@ -241,6 +287,3 @@ def _err(code: int | None) -> str:
         return "not read"
     return "GL_NO_ERROR" if code == 0 else ERROR_NAMES.get(code, hex(code))
 
-
-def is_finite_number(x) -> bool:
-    return isinstance(x, float) and math.isfinite(x)

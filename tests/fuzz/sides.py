@@ -15,6 +15,8 @@ call made outside glBegin/glEnd.
 from __future__ import annotations
 
 import contextlib
+import os
+import sys
 import traceback
 from dataclasses import dataclass
 
@@ -33,6 +35,10 @@ class Outcome:
     error: int | None = None
     #: a Python exception the call raised (glfixed must never raise for valid Python input)
     raised: str | None = None
+
+
+#: FUZZ_TRACE=1 prints every call made on Mesa's side before it is made (to find a crash)
+_TRACE = bool(os.environ.get("FUZZ_TRACE"))
 
 
 class Side:
@@ -103,11 +109,14 @@ class GlfixedSide(Side):
         """The colour buffer, (H, W, 4) uint8, row 0 at the bottom (GL's order)."""
         return self.ctx.read_color()
 
+    def commands(self) -> list:
+        """Every command glfixed handed its backend during this sequence (after :meth:`image`)."""
+        return [c for f in self.frames for c in f.commands]
+
     def draws(self) -> list:
-        """The draws glfixed handed its backend during this sequence (after :meth:`image`)."""
         from glfixed.frame import Draw
 
-        return [c for f in self.frames for c in f.commands if isinstance(c, Draw)]
+        return [c for c in self.commands() if isinstance(c, Draw)]
 
     def close(self) -> None:
         self.ctx.release()
@@ -124,6 +133,7 @@ class MesaSide(Side):
         self._create = create_compat_context
         self.width, self.height = width, height
         self.ctx = None
+        self._fast: dict[Call, object] = {}
         from OpenGL import GL
 
         self.GL = GL
@@ -133,6 +143,21 @@ class MesaSide(Side):
             self.ctx.release()
         helpers.forget_arrays()
         self.ctx = self._create(self.width, self.height)
+
+    def call(self, call: Call) -> tuple[object, str | None]:
+        """Queries asked before go straight to the C entry point (the state dump asks hundreds)."""
+        if _TRACE:
+            print("mesa:", call.source("mesa"), file=sys.stderr, flush=True)
+        if call.mesa == "get":
+            fast = self._fast.get(call)
+            if fast is not None:
+                return fast(), None
+            result = super().call(call)
+            fast = helpers.fast_query(self.function(call.name), call.args)
+            if fast is not None:
+                self._fast[call] = fast
+            return result
+        return super().call(call)
 
     @contextlib.contextmanager
     def session(self):

@@ -84,14 +84,30 @@ def code(value) -> str:
 
 
 # -- strategies ---------------------------------------------------------------------------
+def pick(*options: st.SearchStrategy) -> st.SearchStrategy:
+    """One of ``options``, each as likely as the others (repeat one to weight it).
+
+    ``st.one_of`` is not uniform: hypothesis's generator favours some branches
+    over others by their shape (a branch that draws a list of calls came up once
+    in 200 beside a single call), so the table chooses its branches itself.
+    Shrinking goes to the first option.
+    """
+    if len(options) == 1:
+        return options[0]
+    return st.integers(0, len(options) - 1).flatmap(lambda i: options[i])
+
+
 def arg(valid: st.SearchStrategy, boundary: Sequence = (), invalid: Sequence = ()) -> st.SearchStrategy:
-    """One argument: mostly ``valid``, sometimes a ``boundary`` value, sometimes an ``invalid`` one."""
-    parts = [valid]
+    """One argument: mostly ``valid`` (six times in eight), else a ``boundary`` or an ``invalid`` value.
+
+    Calls take several arguments, so most must be valid for a call to change state.
+    """
+    parts = [valid] * 6
     if boundary:
         parts.append(st.sampled_from(list(boundary)))
     if invalid:
         parts.append(st.sampled_from(list(invalid)))
-    return st.one_of(*parts)
+    return pick(*parts)
 
 
 #: enums that are valid somewhere in GL 1.x: the wrong-but-plausible values of other commands
@@ -155,7 +171,7 @@ def vec(n: int, element: st.SearchStrategy) -> st.SearchStrategy[tuple]:
 
 def maybe_non_finite(values: st.SearchStrategy) -> st.SearchStrategy:
     """``values``, or rarely NaN or an infinity (GL 2.1 section 2.1.1: accepted, results unspecified)."""
-    return st.one_of(values, st.sampled_from(NON_FINITE))
+    return pick(values, st.sampled_from(NON_FINITE))
 
 
 def ubytes(shape: tuple[int, ...]) -> st.SearchStrategy[np.ndarray]:
