@@ -188,3 +188,11 @@ def test_pointer_errors_in_mesas_order(gl):
 def test_call_lists_with_negative_n_is_invalid_value(gl):
     glCallLists(-1, GL_UNSIGNED_BYTE, bytes(4))
     assert glGetError() == GL_INVALID_VALUE
+
+
+def test_get_error_between_begin_and_end(gl):
+    # GL 2.1 section 2.5: glGetError there records GL_INVALID_OPERATION and returns 0
+    glBegin(GL_POINTS)
+    assert glGetError() == GL_NO_ERROR
+    glEnd()
+    assert glGetError() == GL_INVALID_OPERATION

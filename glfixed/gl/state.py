@@ -154,8 +154,16 @@ def glGetBooleanv(pname: int):
 
 
 def glGetError() -> int:
-    """Return and clear the first error recorded since the last call."""
-    return tracker().get_error()
+    """Return and clear the first error recorded since the last call.
+
+    Between glBegin and glEnd it is itself an error: it records GL_INVALID_OPERATION
+    and returns 0 (GL 2.1 section 2.5).
+    """
+    t = tracker()
+    if t.vertices.inside_begin_end:
+        t.record_error(GLError(GL_INVALID_OPERATION, "glGetError between glBegin and glEnd"))
+        return GL_NO_ERROR
+    return t.get_error()
 
 
 @outside_begin_end
