@@ -196,3 +196,11 @@ def test_get_error_between_begin_and_end(gl):
     assert glGetError() == GL_NO_ERROR
     glEnd()
     assert glGetError() == GL_INVALID_OPERATION
+
+
+def test_generate_mipmap_runs_at_once_while_a_list_compiles(gl):
+    # GL 3.0 section 5.4: glGenerateMipmap is not compiled into display lists
+    glNewList(1, GL_COMPILE)
+    glGenerateMipmap(GL_TEXTURE_2D)  # texture 0 has no image: the error comes now
+    assert glGetError() == GL_INVALID_OPERATION
+    glEndList()

@@ -34,8 +34,10 @@ def tracker() -> Tracker:
     return _current.tracker
 
 
-#: commands GL runs at once even while a display list compiles (GL 2.1 section 5.4)
+#: commands GL runs at once even while a display list compiles (GL 2.1 section 5.4;
+#: glGenerateMipmap with the framebuffer object commands, GL 3.0 section 5.4)
 NOT_COMPILED = frozenset({
+    "glGenerateMipmap",
     "glNewList", "glEndList", "glGenLists", "glDeleteLists", "glIsList", "glFinish", "glFlush",
     "glReadPixels", "glPixelStorei", "glPixelStoref", "glGetError", "glGenTextures", "glDeleteTextures",
     "glIsTexture", "glIsEnabled", "glGetString", "glEnableClientState", "glDisableClientState",
