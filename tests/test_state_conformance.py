@@ -204,3 +204,12 @@ def test_generate_mipmap_runs_at_once_while_a_list_compiles(gl):
     glGenerateMipmap(GL_TEXTURE_2D)  # texture 0 has no image: the error comes now
     assert glGetError() == GL_INVALID_OPERATION
     glEndList()
+
+
+def test_material_color_indexes_read_back(gl):
+    # glGetMaterial answers GL_COLOR_INDEXES (initially 0, 1, 1) like the other material parameters
+    assert list(glGetMaterialfv(GL_FRONT, GL_COLOR_INDEXES)) == [0.0, 1.0, 1.0]
+    glMaterialfv(GL_BACK, GL_COLOR_INDEXES, (2.0, 3.0, 4.0))
+    assert list(glGetMaterialfv(GL_BACK, GL_COLOR_INDEXES)) == [2.0, 3.0, 4.0]
+    assert list(glGetMaterialfv(GL_FRONT, GL_COLOR_INDEXES)) == [0.0, 1.0, 1.0]
+    assert glGetError() == GL_NO_ERROR

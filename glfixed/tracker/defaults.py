@@ -55,6 +55,9 @@ MATERIAL_DEFAULTS: dict[int, tuple[float, ...]] = {
     GL_SHININESS: (0.0,),
 }
 
+#: GL_COLOR_INDEXES (colour-index lighting): kept and queryable, no effect in RGBA mode
+MATERIAL_COLOR_INDEXES = (0.0, 1.0, 1.0)
+
 MATERIAL_PARAM_SIZE = {
     GL_AMBIENT: 4,
     GL_DIFFUSE: 4,

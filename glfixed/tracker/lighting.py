@@ -23,7 +23,7 @@ _MATERIAL_PROPERTIES = {
     GL_EMISSION: (GL_EMISSION,),
     GL_SHININESS: (GL_SHININESS,),
     GL_AMBIENT_AND_DIFFUSE: (GL_AMBIENT, GL_DIFFUSE),
-    GL_COLOR_INDEXES: (),  # colour-index mode only: accepted, no effect
+    GL_COLOR_INDEXES: (GL_COLOR_INDEXES,),  # colour-index mode only: kept for glGetMaterial, no effect
 }
 _FACE_SIDES = {GL_FRONT: (GL_FRONT,), GL_BACK: (GL_BACK,), GL_FRONT_AND_BACK: (GL_FRONT, GL_BACK)}
 
@@ -53,7 +53,8 @@ class Lighting:
     def __init__(self, on_change: Callable[[], None]) -> None:
         self._on_change = on_change
         self.lights = [defaults.light_defaults(i) for i in range(defaults.MAX_LIGHTS)]
-        self.materials = {side: dict(defaults.MATERIAL_DEFAULTS) for side in (GL_FRONT, GL_BACK)}
+        self.materials = {side: {**defaults.MATERIAL_DEFAULTS, GL_COLOR_INDEXES: defaults.MATERIAL_COLOR_INDEXES}
+                          for side in (GL_FRONT, GL_BACK)}
         self.model = dict(defaults.LIGHT_MODEL_DEFAULTS)
         self.color_material_face = defaults.RASTER_DEFAULTS[GL_COLOR_MATERIAL_FACE]
         self.color_material_mode = defaults.RASTER_DEFAULTS[GL_COLOR_MATERIAL_PARAMETER]
@@ -115,7 +116,7 @@ class Lighting:
     def get_material(self, face: int, pname: int, tracked: set[tuple[int, int]], color) -> tuple[float, ...]:
         if face not in (GL_FRONT, GL_BACK):
             raise GLError(GL_INVALID_ENUM, f"glGetMaterial: face must be GL_FRONT or GL_BACK, not {int(face):#x}")
-        if pname not in defaults.MATERIAL_DEFAULTS:
+        if pname not in self.materials[GL_FRONT]:
             raise GLError(GL_INVALID_ENUM, f"glGetMaterial: unknown parameter {int(pname):#x}")
         if (face, pname) in tracked:
             return tuple(color)
