@@ -213,3 +213,26 @@ def test_material_color_indexes_read_back(gl):
     assert list(glGetMaterialfv(GL_BACK, GL_COLOR_INDEXES)) == [2.0, 3.0, 4.0]
     assert list(glGetMaterialfv(GL_FRONT, GL_COLOR_INDEXES)) == [0.0, 1.0, 1.0]
     assert glGetError() == GL_NO_ERROR
+
+
+def test_nan_is_accepted_where_mesa_accepts_it(gl):
+    # GL 2.1 2.1.1: non-numbers give unspecified results but must not stop the GL; the range
+    # checks are the reference pages' comparisons, which NaN passes, as in Mesa
+    nan = float("nan")
+    glLightf(GL_LIGHT0, GL_SPOT_EXPONENT, nan)
+    glLightf(GL_LIGHT0, GL_SPOT_CUTOFF, nan)
+    glLightf(GL_LIGHT0, GL_CONSTANT_ATTENUATION, nan)
+    glMaterialf(GL_FRONT, GL_SHININESS, nan)
+    glPointSize(nan)
+    glLineWidth(nan)
+    assert glGetError() == GL_NO_ERROR
+    assert np.isnan(glGetFloatv(GL_POINT_SIZE)) and np.isnan(glGetLightfv(GL_LIGHT0, GL_SPOT_CUTOFF)[0])
+    assert gl.tracker.render_state().point_size == 1.0  # what the backends draw with
+    # clamped values: NaN becomes 0, as Mesa stores it
+    glClearColor(nan, 0.5, 2.0, -1.0)
+    assert list(glGetFloatv(GL_COLOR_CLEAR_VALUE)) == [0.0, 0.5, 1.0, 0.0]
+    glClearDepth(nan)
+    glAlphaFunc(GL_LESS, nan)
+    assert glGetFloatv(GL_DEPTH_CLEAR_VALUE) == 0.0 and glGetFloatv(GL_ALPHA_TEST_REF) == 0.0
+    glPointSize(0.0)
+    assert glGetError() == GL_INVALID_VALUE

@@ -7,17 +7,18 @@ import numpy as np
 from glfixed.constants import *  # noqa: F403
 from glfixed.errors import GLError
 from glfixed.gl._current import current_context, gl_command, outside_begin_end, tracker
+from glfixed.tracker.values import clamp01
 
 
 @outside_begin_end
 def glClearColor(red: float, green: float, blue: float, alpha: float) -> None:
-    clamp = lambda v: min(max(float(v), 0.0), 1.0)  # noqa: E731 - GL clamps clear values
-    tracker().raster[GL_COLOR_CLEAR_VALUE] = (clamp(red), clamp(green), clamp(blue), clamp(alpha))
+    # GL clamps clear values (NaN to 0, as Mesa does)
+    tracker().raster[GL_COLOR_CLEAR_VALUE] = (clamp01(red), clamp01(green), clamp01(blue), clamp01(alpha))
 
 
 @outside_begin_end
 def glClearDepth(depth: float) -> None:
-    tracker().raster[GL_DEPTH_CLEAR_VALUE] = min(max(float(depth), 0.0), 1.0)
+    tracker().raster[GL_DEPTH_CLEAR_VALUE] = clamp01(depth)
 
 
 glClearDepthf = glClearDepth

@@ -6,7 +6,6 @@ anything, so an erroneous command leaves the state as it was.
 
 from __future__ import annotations
 
-import math
 from collections.abc import Callable, Sequence
 
 import numpy as np
@@ -65,16 +64,16 @@ class Lighting:
         if pname not in defaults.LIGHT_PARAM_SIZE:
             raise GLError(GL_INVALID_ENUM, f"glLight: unknown parameter {int(pname):#x}")
         v = _values(values, defaults.LIGHT_PARAM_SIZE[pname], scalar, "glLight")
-        if pname == GL_SPOT_EXPONENT and not defaults.SPOT_EXPONENT_RANGE[0] <= v[0] <= defaults.SPOT_EXPONENT_RANGE[1]:
+        # the ranges are tested as the reference pages word them, so NaN (no comparison holds) passes,
+        # as in Mesa: GL 2.1 2.1.1 leaves non-numbers unspecified but forbids them to stop the GL
+        low, high = defaults.SPOT_EXPONENT_RANGE
+        if pname == GL_SPOT_EXPONENT and (v[0] < low or v[0] > high):
             raise GLError(GL_INVALID_VALUE, f"GL_SPOT_EXPONENT {v[0]} outside [0, 128]")
-        if pname == GL_SPOT_CUTOFF and not (
-            defaults.SPOT_CUTOFF_RANGE[0] <= v[0] <= defaults.SPOT_CUTOFF_RANGE[1] or v[0] == 180.0
-        ):
+        low, high = defaults.SPOT_CUTOFF_RANGE
+        if pname == GL_SPOT_CUTOFF and (v[0] < low or v[0] > high) and v[0] != 180.0:
             raise GLError(GL_INVALID_VALUE, f"GL_SPOT_CUTOFF {v[0]} is neither in [0, 90] nor 180")
         if pname in (GL_CONSTANT_ATTENUATION, GL_LINEAR_ATTENUATION, GL_QUADRATIC_ATTENUATION) and v[0] < 0:
             raise GLError(GL_INVALID_VALUE, f"attenuation {v[0]} is negative")
-        if any(math.isnan(x) for x in v):
-            raise GLError(GL_INVALID_VALUE, "glLight: NaN")
         if pname == GL_POSITION:
             v = tuple(float(x) for x in modelview @ np.array(v))
         elif pname == GL_SPOT_DIRECTION:
@@ -105,7 +104,8 @@ class Lighting:
         if pname not in _MATERIAL_PROPERTIES:
             raise GLError(GL_INVALID_ENUM, f"glMaterial: unknown parameter {int(pname):#x}")
         v = _values(values, defaults.MATERIAL_PARAM_SIZE[pname], scalar, "glMaterial")
-        if pname == GL_SHININESS and not defaults.SHININESS_RANGE[0] <= v[0] <= defaults.SHININESS_RANGE[1]:
+        low, high = defaults.SHININESS_RANGE
+        if pname == GL_SHININESS and (v[0] < low or v[0] > high):  # NaN passes, as for glLight
             raise GLError(GL_INVALID_VALUE, f"GL_SHININESS {v[0]} outside [0, 128]")
         for side in _FACE_SIDES[face]:
             for prop in _MATERIAL_PROPERTIES[pname]:

@@ -7,6 +7,7 @@ into :class:`~glfixed.frame.Draw` commands that carry an immutable
 
 from __future__ import annotations
 
+import math
 from dataclasses import replace
 
 import numpy as np
@@ -21,10 +22,15 @@ from glfixed.tracker.display_lists import DisplayLists
 from glfixed.tracker.lighting import Lighting
 from glfixed.tracker.matrices import MatrixStacks
 from glfixed.tracker.overrides import Overrides
-from glfixed.tracker.values import clamped_color
+from glfixed.tracker.values import clamp01, clamped_color
 from glfixed.transforms import to_gl
 from glfixed.tracker.textures import TextureTracker
 from glfixed.tracker.vertices import Vertices
+
+def _finite_or(value: float, fallback: float) -> float:
+    """A size the backends can draw with: NaN and infinities (accepted, GL 2.1 2.1.1) draw at ``fallback``."""
+    return value if math.isfinite(value) else fallback
+
 
 _CLEAR_BITS = GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT | GL_ACCUM_BUFFER_BIT
 
@@ -130,13 +136,13 @@ class Tracker:
         self.set_raster(GL_SHADE_MODEL, mode, defaults.SHADE_MODELS)
 
     def set_point_size(self, size: float) -> None:
-        if not size > 0:
+        if size <= 0:  # the glPointSize page's words: NaN passes (as in Mesa) and draws at size 1
             self.check_outside_begin_end("glPointSize")
             raise GLError(GL_INVALID_VALUE, f"glPointSize({size}): must be > 0")
         self.set_raster(GL_POINT_SIZE, float(size))
 
     def set_line_width(self, width: float) -> None:
-        if not width > 0:
+        if width <= 0:
             self.check_outside_begin_end("glLineWidth")
             raise GLError(GL_INVALID_VALUE, f"glLineWidth({width}): must be > 0")
         self.set_raster(GL_LINE_WIDTH, float(width))
@@ -188,7 +194,7 @@ class Tracker:
             raise GLError(GL_INVALID_ENUM, f"glAlphaFunc: {int(func):#x} is not a comparison function")
         self.raster[GL_ALPHA_TEST_FUNC] = int(func)
         # ref is a GLclampf: a 32-bit float, clamped (it decides 8-bit ties such as 0.3 * 255)
-        self.raster[GL_ALPHA_TEST_REF] = float(np.float32(min(max(float(ref), 0.0), 1.0)))
+        self.raster[GL_ALPHA_TEST_REF] = float(np.float32(clamp01(ref)))
         self.changed()
 
     # -- current attributes -------------------------------------------------------------
@@ -463,8 +469,8 @@ class Tracker:
             blend=caps[GL_BLEND],
             blend_src=raster[GL_BLEND_SRC],
             blend_dst=raster[GL_BLEND_DST],
-            point_size=raster[GL_POINT_SIZE],
-            line_width=raster[GL_LINE_WIDTH],
+            point_size=_finite_or(raster[GL_POINT_SIZE], 1.0),
+            line_width=_finite_or(raster[GL_LINE_WIDTH], 1.0),
             fog=caps[GL_FOG],
             fog_mode=raster[GL_FOG_MODE],
             fog_density=raster[GL_FOG_DENSITY],

@@ -8,6 +8,12 @@ from glfixed.constants import GL_INVALID_ENUM, GL_INVALID_VALUE
 from glfixed.errors import GLError
 
 
+def clamp01(value) -> float:
+    """A GLclampf: clamped to [0, 1], NaN to 0 (what Mesa stores; GL leaves NaN unspecified)."""
+    v = float(value)
+    return 0.0 if v != v else min(max(v, 0.0), 1.0)
+
+
 def clamped_color(values, scalar: bool, what: str) -> tuple[float, float, float, float]:
     """An RGBA parameter GL clamps to [0, 1] (texture border/env colours, the fog colour).
 
