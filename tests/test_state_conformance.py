@@ -236,3 +236,15 @@ def test_nan_is_accepted_where_mesa_accepts_it(gl):
     assert glGetFloatv(GL_DEPTH_CLEAR_VALUE) == 0.0 and glGetFloatv(GL_ALPHA_TEST_REF) == 0.0
     glPointSize(0.0)
     assert glGetError() == GL_INVALID_VALUE
+
+
+def test_call_list_zero(gl):
+    # GL_INVALID_VALUE called directly, as in Mesa; compiled, it is recorded and replays silently
+    glCallList(0)
+    assert glGetError() == GL_INVALID_VALUE
+    glNewList(3, GL_COMPILE)
+    glCallList(0)
+    glEndList()
+    assert glGetError() == GL_NO_ERROR
+    glCallList(3)
+    assert glGetError() == GL_NO_ERROR

@@ -64,7 +64,13 @@ def _run(name: int) -> None:
 
 @gl_command
 def glCallList(list: int) -> None:  # noqa: A002
-    """Run the commands of list ``list``, each with the state current now."""
+    """Run the commands of list ``list``, each with the state current now.
+
+    List 0 is GL_INVALID_VALUE (GL 3.x's rule, which Mesa applies; GL 2.1 is silent),
+    except from inside a list being replayed, where Mesa skips it silently.
+    """
+    if int(list) == 0 and tracker().lists.depth == 0:
+        raise GLError(GL_INVALID_VALUE, "glCallList(0): list 0 does not exist")
     _run(int(list))
 
 
