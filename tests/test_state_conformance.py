@@ -248,3 +248,12 @@ def test_call_list_zero(gl):
     assert glGetError() == GL_NO_ERROR
     glCallList(3)
     assert glGetError() == GL_NO_ERROR
+
+
+def test_list_base_is_not_allowed_between_begin_and_end(gl):
+    # GL 2.1 2.6.3 lists what may come between glBegin and glEnd; glListBase is not there
+    glBegin(GL_POINTS)
+    glListBase(3)
+    glEnd()
+    assert glGetError() == GL_INVALID_OPERATION
+    assert gl.tracker.lists.base == 0

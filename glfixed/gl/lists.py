@@ -45,7 +45,7 @@ def glEndList() -> None:
     tracker().lists.end()
 
 
-@gl_command
+@outside_begin_end
 def glListBase(base: int) -> None:
     tracker().lists.base = int(base)
 
