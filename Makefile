@@ -14,7 +14,12 @@ APT_PACKAGES := libegl1 libegl-mesa0 libgl1-mesa-dri libosmesa6 xvfb libglu1-mes
 GLFIXED_REQUIRE ?= all
 OLDEST_VENV := .venv-oldest
 
-.PHONY: setup system-deps demo test test-oldest bench clean
+# make fuzz: the open-ended state fuzzer (tests/fuzz); FUZZ_SEED replays a batch it printed
+FUZZ_SECONDS ?= 600
+FUZZ_EXAMPLES ?= 300
+FUZZ_SEED ?=
+
+.PHONY: setup system-deps demo test test-oldest bench clean fuzz stress
 
 setup: system-deps $(STAMP)
 
@@ -58,6 +63,15 @@ test-oldest: system-deps
 
 bench: setup
 	$(PYTHON) -m glfixed.bench
+
+# glfixed against Mesa, call by call, until FUZZ_SECONDS have passed; mismatches go to out/fuzz/
+fuzz: setup
+	PYTHONPATH=tests $(PYTHON) -m fuzz --seconds $(FUZZ_SECONDS) --examples $(FUZZ_EXAMPLES) \
+	  $(if $(FUZZ_SEED),--seed $(FUZZ_SEED)) --out out/fuzz
+
+# the long runs behind the stress tests (1,000 context cycles per backend, the crash fuzz at length)
+stress: setup
+	GLFIXED_STRESS=full GLFIXED_REQUIRE=$(GLFIXED_REQUIRE) $(PYTHON) -m pytest -q tests/test_stress.py tests/test_bad_input.py
 
 clean:
 	rm -rf out build dist *.egg-info .pytest_cache

@@ -3,6 +3,7 @@
     python -m fuzz --seconds 600              # open-ended: batches of sequences until the time is up
     python -m fuzz --seed 7 --examples 400    # one batch, replayable: the same seed gives the same sequences
     python -m fuzz --replay seq.txt           # one sequence, written as a mismatch prints it
+    python -m fuzz --corpus                   # the regression corpus: every mismatch found so far
 
 Every batch prints its seed.  A mismatch no rule explains is shrunk by
 hypothesis and printed as a runnable program (also written to ``--out``); the
@@ -104,11 +105,36 @@ def replay(runner, path: Path, backend: str) -> int:
     for mismatch, rule in verdict.explained:
         print(f"explained by {rule}: {mismatch.what}")
     if verdict.failed:
-        print(render(verdict, backend))
-        print(f"MISMATCH: {verdict.mismatch.what}")
+        program = path.with_suffix(".mismatch.py")
+        program.write_text(render(verdict, backend))
+        print(f"MISMATCH: {verdict.mismatch.what}\nthe program that shows it: {program}")
         return 1
     print("no mismatch")
     return 0
+
+
+def corpus(runner, path: Path) -> int:
+    """Each line: "ok" or a rule's name, a tab, a sequence.  "ok": no mismatch a rule does not explain;
+    a rule: that rule explains at least one mismatch of the sequence (and nothing stays unexplained)."""
+    from fuzz import rules
+    from fuzz.replay import parse
+
+    failures = 0
+    for number, line in enumerate(path.read_text().splitlines(), 1):
+        if not line.strip() or line.startswith("#"):
+            continue
+        expect, text = line.split("\t", 1)
+        verdict = runner.run(parse(text))
+        applied = {rule for _, rule in verdict.explained}
+        problem = None
+        if verdict.failed:
+            problem = f"unexplained mismatch: {verdict.mismatch.what}"
+        elif expect != "ok" and getattr(rules, expect) not in applied:
+            problem = f"{expect} did not apply (applied: {', '.join(r.name for r in applied) or 'none'})"
+        failures += problem is not None
+        print(f"line {number}: {'FAIL ' + problem if problem else 'ok'} [{expect}]", flush=True)
+    print(f"{failures} of the corpus failed" if failures else "the corpus passes")
+    return 1 if failures else 0
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -119,6 +145,8 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--backend", default="egl", help="glfixed's backend: egl or osmesa (default egl)")
     parser.add_argument("--out", type=Path, default=Path("out/fuzz"), help="where mismatch programs go")
     parser.add_argument("--replay", type=Path, help="run the one sequence written in this file")
+    parser.add_argument("--corpus", nargs="?", const=Path(__file__).with_name("regressions.txt"), type=Path,
+                        help="check every sequence of the regression corpus (default fuzz/regressions.txt)")
     args = parser.parse_args(argv)
 
     from fuzz.runner import Runner
@@ -126,6 +154,8 @@ def main(argv: list[str] | None = None) -> int:
     runner = Runner(args.backend)
     if args.replay is not None:
         return replay(runner, args.replay, args.backend)
+    if args.corpus is not None:
+        return corpus(runner, args.corpus)
     seed = args.seed if args.seed is not None else int(time.time()) % 1_000_000
     start = time.perf_counter()
     try:

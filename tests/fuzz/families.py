@@ -240,7 +240,7 @@ MATERIAL = Family(
     ),
     touches="front and back material, COLOR_MATERIAL_FACE/PARAMETER, SHADE_MODEL",
     queries=lambda: [query("glGetMaterialfv", E(f), E(p)) for f in ("GL_FRONT", "GL_BACK")
-                     for p in ("GL_AMBIENT", "GL_DIFFUSE", "GL_SPECULAR", "GL_EMISSION", "GL_SHININESS")],
+                     for p in ("GL_AMBIENT", "GL_DIFFUSE", "GL_SPECULAR", "GL_EMISSION", "GL_SHININESS", "GL_COLOR_INDEXES")],
 )
 
 # -- enables ------------------------------------------------------------------------------------

@@ -17,6 +17,7 @@ Each helper takes the side's own function first: ``helper(glGetFloatv, pname)``.
 from __future__ import annotations
 
 import ctypes
+import os
 import functools
 
 import numpy as np
@@ -100,6 +101,8 @@ def get(fn, *args):
     n = _sizes.get(key)
     if n is not None:
         return _raw_query(fn, args, name)[:n] if n else bool(_raw(fn)(*args))
+    if os.environ.get("FUZZ_RAW_GET"):
+        return _raw_query(fn, args, name)
     try:
         result = fn(*args)
     except (KeyError, TypeError, ValueError):
@@ -191,7 +194,10 @@ def read_pixels(fn, x: int, y: int, width: int, height: int, format_: int, type_
     size = 4 if int(type_) == C.GL_FLOAT else 1
     per_row = (row_length or max(width, 0)) * n * size
     stride = per_row if size >= alignment else -(-per_row // alignment) * alignment
-    extent = (skip_rows + max(height, 0)) * stride + 64
+    # rows may overlap (a row length below the width): the last row ends at its start plus the
+    # skipped and read pixels; Mesa writes exactly that far
+    last_row_end = (skip_rows + max(height, 1) - 1) * stride + (skip_pixels + max(width, 0)) * n * size
+    extent = max((skip_rows + max(height, 0)) * stride, last_row_end) + 64
     if is_mesa(fn):
         buffer = (ctypes.c_ubyte * extent)()
         _raw(fn)(x, y, width, height, format_, type_, buffer)

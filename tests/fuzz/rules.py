@@ -85,6 +85,60 @@ NON_FINITE = Rule(
     "non-finite input: GL leaves the results unspecified", "GL 2.1 section 2.1.1", _unspecified_non_finite)
 
 
+def _line_endpoints(draws) -> np.ndarray:
+    """Window coordinates (x, y) of every line segment's ends glfixed drew (unclipped ends only)."""
+    from glfixed.frame import LINES
+
+    ends = []
+    for d in draws:
+        if d.vertices_per_primitive != LINES or not len(d.indices):
+            continue
+        clip = (np.asarray(d.projection) @ np.asarray(d.modelview) @ np.asarray(d.position, np.float64).T).T
+        w = clip[:, 3:4]
+        with np.errstate(all="ignore"):
+            ndc = clip[:, :2] / w
+        x, y, width, height = d.state.viewport
+        window = np.column_stack([x + (ndc[:, 0] + 1) * width / 2, y + (ndc[:, 1] + 1) * height / 2])
+        ends.append(window[np.asarray(d.indices, dtype=np.int64)])
+    return np.concatenate(ends) if ends else np.zeros((0, 2))
+
+
+def _at_line_ends(mismatch, evidence) -> bool:
+    """GL 2.1 3.5.1 lets a line rasterizer part from the diamond-exit rule by one fragment per segment
+    (its ends): an image mismatch is explained when every differing pixel is at a segment's end."""
+    if mismatch.kind != "image":
+        return False
+    ends = _line_endpoints(evidence.draws)
+    if not len(ends):
+        return False
+    diff = np.abs(np.asarray(mismatch.glfixed, np.int16) - np.asarray(mismatch.mesa, np.int16)).max(axis=2) > 1
+    rows, cols = np.nonzero(diff)
+    centres = np.column_stack([cols + 0.5, rows + 0.5])
+    near = np.abs(centres[:, None, :] - ends[None, :, :]).max(axis=2) <= 1.0
+    return bool(near.any(axis=1).all()) and len(rows) <= len(ends) // 2  # one per segment
+
+
+_POLYGONS = {C.GL_QUADS, C.GL_QUAD_STRIP, C.GL_POLYGON}
+
+
+def _polygons(mismatch, evidence) -> bool:
+    """A quad or polygon was drawn: GL 2.1 3.5.1 asks of a polygon with more than three vertices only that
+    each fragment take some convex combination of the vertices' values (how it is split is the
+    implementation's), and a non-convex one is undefined; Mesa splits quads along b-d in a draw that
+    clips (SEMANTICS.md section 3)."""
+    return mismatch.kind == "image" and any(
+        s.call.args and int(s.call.args[0]) in _POLYGONS
+        for s in _steps_named(evidence, "glBegin", "glDrawArrays", "glDrawElements"))
+
+
+POLYGON_SPLIT = Rule(
+    "polygons with more than three vertices: their split into triangles is the implementation's",
+    "GL 2.1 section 3.5.1; SEMANTICS.md section 3", _polygons)
+LINE_ENDS = Rule(
+    "line segments may differ from the diamond-exit rule by one fragment at their ends",
+    "GL 2.1 section 3.5.1", _at_line_ends)
+
+
 # -- documented Mesa quirks (README "Known limits", SEMANTICS.md) ----------------------------------------
 def _shininess_zero(mismatch, evidence) -> bool:
     if mismatch.kind != "image":
@@ -229,47 +283,107 @@ INTEGER_QUERIES_ROUND = Rule(
     "README Known limits; GL 2.1 section 6.1.2, the glGetLight page", _integer_rounding)
 
 
-_ATTRIBUTES = ("glColor", "glNormal", "glTexCoord", "glMaterial")
+_CURRENT = {C.GL_CURRENT_COLOR, C.GL_CURRENT_NORMAL, C.GL_CURRENT_TEXTURE_COORDS}
 
 
-def _vertex_format_grows(mismatch, evidence) -> bool:
-    """Mesa 22.3.6 bug (measured): while a list compiles in GL_COMPILE_AND_EXECUTE, a primitive whose
-    vertex format grows after its first vertex (a glVertex with more components, or an attribute the
-    list had not used yet) loses the error recorded inside glBegin/glEnd, and after one with an
-    attribute trailing its last vertex the next command records GL_INVALID_OPERATION."""
+def _begin_end_in_compile_and_execute(mismatch, evidence) -> bool:
+    if mismatch.kind in ("state", "result"):
+        return (mismatch.call is not None and mismatch.call.name.startswith("glGet") and mismatch.call.args
+                and isinstance(mismatch.call.args[0], int) and int(mismatch.call.args[0]) in _CURRENT
+                and _compile_and_execute_begin(evidence.steps))
+    return _error_in_compile_and_execute(mismatch, evidence)
+
+
+def _compile_and_execute_begin(steps) -> bool:
+    executing = False
+    for step in steps:
+        if step.call.name == "glNewList" and step.glfixed.error == 0:
+            executing = int(step.call.args[1]) == C.GL_COMPILE_AND_EXECUTE
+        elif step.call.name == "glEndList" and step.glfixed.error == 0:
+            executing = False
+        elif executing and step.call.name == "glBegin":
+            return True
+    return False
+
+
+def _error_in_compile_and_execute(mismatch, evidence) -> bool:
+    """Mesa 22.3.6 (measured): while a list compiles in GL_COMPILE_AND_EXECUTE, its error reporting around
+    glBegin/glEnd is unreliable: a command GL forbids there (glIsList, glFog ...) often records nothing, a
+    primitive whose vertex format grows after its first vertex loses the error recorded inside it, and
+    one with an attribute after its last vertex makes the next command record GL_INVALID_OPERATION.
+    glfixed reports what GL 2.1 2.6.3 says.  Applies to an error mismatch inside such a list after a glBegin,
+    and to the current colour, normal and texture coordinates after such a list (a glColor in a
+    primitive without vertices leaves Mesa's current colour as it was)."""
     if mismatch.kind != "error" or mismatch.index is None:
         return False
-    executing = grew = inside = False
-    seen: set[str] = set()
-    size = vertices = 0
-    for step in evidence.steps[: mismatch.index + 1]:
+    executing = begun = False
+    for step in evidence.steps[: mismatch.index]:
         name, ok = step.call.name, step.glfixed.error == 0
         if name == "glNewList" and ok:
-            executing, grew, seen, size = int(step.call.args[1]) == C.GL_COMPILE_AND_EXECUTE, False, set(), 0
+            executing, begun = int(step.call.args[1]) == C.GL_COMPILE_AND_EXECUTE, False
         elif name == "glEndList" and ok:
             executing = False
-        elif not executing:
-            continue
-        elif name == "glBegin":
-            inside, vertices = True, 0
-        elif name == "glEnd":
-            inside = False
-        elif name.startswith("glVertex"):
-            n = int(name[len("glVertex")])
-            grew |= inside and vertices > 0 and n > size
-            size, vertices = max(size, n), vertices + 1
-        elif name.startswith(_ATTRIBUTES):
-            kind = next(a for a in _ATTRIBUTES if name.startswith(a))
-            grew |= inside and vertices > 0 and kind not in seen
-            seen.add(kind)
-    return executing and grew
+        elif executing and name == "glBegin":
+            begun = True
+    return executing and begun
 
 
-COMPILE_AND_EXECUTE_FORMAT_GROWTH = Rule(
-    "Mesa 22.3.6 bug: in GL_COMPILE_AND_EXECUTE, a primitive whose vertex format grows after its first "
-    "vertex upsets the error flag", "README Known limits (measured)", _vertex_format_grows)
+COMPILE_AND_EXECUTE_BEGIN_END = Rule(
+    "Mesa 22.3.6: errors and current attributes around glBegin/glEnd are unreliable while a list compiles in "
+    "GL_COMPILE_AND_EXECUTE",
+    "README Known limits (measured)", _begin_end_in_compile_and_execute)
 
 
+def _read_pixels_format(mismatch, evidence) -> bool:
+    call = mismatch.call
+    return (mismatch.kind == "error" and call is not None and call.name == "glReadPixels"
+            and mismatch.glfixed == C.GL_INVALID_ENUM and mismatch.mesa == C.GL_INVALID_OPERATION)
+
+
+READ_PIXELS_FORMAT = Rule(
+    "glReadPixels with an unknown format records GL_INVALID_ENUM (the glReadPixels page); Mesa GL_INVALID_OPERATION",
+    "README Known limits; the glReadPixels page", _read_pixels_format)
+
+
+def _saturate_destination(mismatch, evidence) -> bool:
+    call = mismatch.call
+    return (mismatch.kind == "error" and call is not None and call.name == "glBlendFunc"
+            and int(call.args[1]) == C.GL_SRC_ALPHA_SATURATE and mismatch.glfixed == C.GL_INVALID_ENUM
+            and mismatch.mesa == C.GL_NO_ERROR)
+
+
+def _call_lists_none(mismatch, evidence) -> bool:
+    call = mismatch.call
+    return (mismatch.kind == "error" and call is not None and call.name == "glCallLists" and int(call.args[0]) == 0
+            and mismatch.glfixed == C.GL_INVALID_ENUM and mismatch.mesa == C.GL_NO_ERROR)
+
+
+CALL_LISTS_TYPE = Rule(
+    "glCallLists checks its type even when n is 0 (GL_INVALID_ENUM, the glCallLists page); Mesa returns first",
+    "README Known limits; the glCallLists page", _call_lists_none)
+SATURATE_DESTINATION = Rule(
+    "GL_SRC_ALPHA_SATURATE is a source factor only in GL 2.1 (GL_INVALID_ENUM as dfactor); Mesa accepts it",
+    "README Known limits; the GL 2.1 glBlendFunc page", _saturate_destination)
+
+
+def _arrays_without_vertex_array(mismatch, evidence) -> bool:
+    """GL 2.1 2.8: with GL_VERTEX_ARRAY disabled an array draw gives no vertices; Mesa draws at the current
+    position instead (measured: glDrawArrays(GL_POINTS, 0, 1) alone lights the centre pixel)."""
+    if mismatch.kind != "image":
+        return False
+    enabled = False
+    for step in evidence.steps:
+        name, ok = step.call.name, step.glfixed.error == 0
+        if name in ("glEnableClientState", "glDisableClientState") and ok and step.call.args[0] == C.GL_VERTEX_ARRAY:
+            enabled = name == "glEnableClientState"
+        elif name in ("glDrawArrays", "glDrawElements") and ok and not enabled:
+            return True  # executed or compiled: a list keeps what the arrays gave at compile time
+    return False
+
+
+ARRAYS_WITHOUT_VERTEX_ARRAY = Rule(
+    "glDrawArrays/glDrawElements with GL_VERTEX_ARRAY disabled draw nothing (GL 2.1 2.8); Mesa draws at "
+    "the current position", "README Known limits; GL 2.1 section 2.8", _arrays_without_vertex_array)
 # -- temporary: fixed on other branches (delete at merge) ------------------------------------------------
 def _lenient_colors(mismatch, evidence) -> bool:
     if mismatch.kind != "error" or mismatch.call is None:
@@ -324,9 +438,10 @@ TEMPORARY_COLOR_MATERIAL_AT_DRAW = Rule(
 
 #: every exemption there is
 RULES: tuple[Rule, ...] = (
-    NON_FINITE, SHININESS_ZERO, COLOR_MATERIAL_BACK, FOG_BEFORE_CLAMP, GENERATE_MIPMAP_FILTER,
+    NON_FINITE, LINE_ENDS, POLYGON_SPLIT, SHININESS_ZERO, COLOR_MATERIAL_BACK, FOG_BEFORE_CLAMP, GENERATE_MIPMAP_FILTER,
     SCALAR_FORM_VECTOR_PNAME, INTEGER_QUERIES_ROUND, EMPTY_LEVEL_INTERNAL_FORMAT, BOOLEANS_READ_AS_ONE,
-    RECORDED_WITHOUT_EFFECT, COMPILE_AND_EXECUTE_FORMAT_GROWTH,
+    RECORDED_WITHOUT_EFFECT, COMPILE_AND_EXECUTE_BEGIN_END, ARRAYS_WITHOUT_VERTEX_ARRAY, READ_PIXELS_FORMAT,
+    SATURATE_DESTINATION, CALL_LISTS_TYPE,
     TEMPORARY_LENIENT_COLORS, TEMPORARY_COLOR_MATERIAL_AT_DRAW, TEMPORARY_POLYGON_MODE, TEMPORARY_INERT_TESTS,
 )
 

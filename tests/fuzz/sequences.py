@@ -17,7 +17,7 @@ from __future__ import annotations
 
 from hypothesis import strategies as st
 
-from fuzz.families import _FACTORS, _FUNCS, FAMILIES, PIXEL_BYTES
+from fuzz.families import _FACTORS, _FUNCS, FAMILIES, MODES as _MODES, PIXEL_BYTES
 from fuzz.model import Call, Command, Data
 from fuzz.values import E, arg, enum_arg, enums, pick, real
 
@@ -148,6 +148,26 @@ def _fragment_state(draw) -> list[Call]:
     return [c for group in draw(st.lists(pick(*options), min_size=1, max_size=3)) for c in group]
 
 
+@st.composite
+def _list_begin_block(draw) -> list[Call]:
+    """A glBegin/glEnd for a display list body, its vertex format fixed before the first vertex.
+
+    Mesa 22.3.6's display-list compiler corrupts its heap when a primitive's vertex
+    format grows after its first vertex (measured: glVertex3f, glVertex3f, glVertex3iv,
+    glVertex4sv, glVertex4f in GL_TRIANGLES, then a one-vertex GL_QUADS, compiled 50 times,
+    aborts under MALLOC_CHECK_=3), so lists get primitives whose colour, normal and texture
+    coordinate come before the first vertex and whose vertices all have three components.
+    """
+    mode = draw(enum_arg(*_MODES))
+    position = st.tuples(real(-1.5, 1.5), real(-1.5, 1.5), real(-1.5, 1.5)).map(lambda v: Call("glVertex3f", v))
+    attribute = pick(_color.map(lambda c: Call("glColor4f", c)),
+                     st.tuples(real(-1, 1), real(-1, 1), real(-1, 1)).map(lambda n: Call("glNormal3f", n)),
+                     st.tuples(real(-1, 2), real(-1, 2)).map(lambda t: Call("glTexCoord2f", t)))
+    first = [Call("glColor4f", draw(_color)), Call("glNormal3f", (0.0, 0.0, 1.0)), Call("glTexCoord2f", (0.0, 0.0))]
+    rest = draw(st.lists(pick(position, position, attribute), max_size=8))
+    return [Call("glBegin", (mode,)), *first, *rest, Call("glEnd")]
+
+
 def sequences(max_items: int = 16) -> st.SearchStrategy[list[Call]]:
     """Lists of calls (the prologue not included: the runner adds it)."""
     single = _family_choice(_BLOCK_ONLY)
@@ -156,8 +176,8 @@ def sequences(max_items: int = 16) -> st.SearchStrategy[list[Call]]:
     item = pick(
         single.map(lambda c: [c]), single.map(lambda c: [c]), single.map(lambda c: [c]),
         single.map(lambda c: [c]), begin, begin, _lighting(), _texturing(), _fragment_state(),
-        _list_block(unlisted, _begin_block(unlisted, with_lists=False)),
+        _list_block(unlisted, _list_begin_block()),
         st.sampled_from([[Call("glEnd")], [Call("glEndList")], [Call("glBegin", (E("GL_POINTS"),))]]),
     )
-    return st.lists(item, min_size=3, max_size=max_items).map(lambda items: [c for i in items for c in i])
+    return st.lists(item, min_size=1, max_size=max_items).map(lambda items: [c for i in items for c in i])
 

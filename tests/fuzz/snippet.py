@@ -18,33 +18,26 @@ import os, sys
 os.environ["PYOPENGL_ERROR_CHECKING"] = "0"  # the program reads glGetError itself
 sys.path.insert(0, "tests")
 import numpy as np
-from fuzz.helpers import *  # data(), get(), read_pixels(), checker() ...
+import glfixed
+import glfixed.contexts.compat  # before OpenGL.GL
 nan, inf = float("nan"), float("inf")
 
-
-def glfixed_side():
-    import glfixed
-    from glfixed.gl import *
-    ctx = glfixed.create_context({width}, {height}, backend={backend!r})
-    check = checker(glGetError)
-{glfixed_lines}
-    return ctx.read_color()
-
-
-def mesa_side():
-    from glfixed.contexts.compat import create_compat_context
-    ctx = create_compat_context({width}, {height})
-    with ctx.current():
-        from OpenGL.GL import *
-        check = checker(glGetError)
-{mesa_lines}
-        return np.frombuffer(bytes(read_image({width}, {height})), np.uint8).reshape({height}, {width}, 4)
-
-
 print("glfixed:")
-ours = glfixed_side()
+from glfixed.gl import *
+from fuzz.helpers import *  # data(), get(), read_pixels(), checker() ...
+ctx = glfixed.create_context({width}, {height}, backend={backend!r})
+check = checker(glGetError)
+{glfixed_lines}
+ours = ctx.read_color()
+
 print("Mesa:")
-theirs = mesa_side()
+mesa = glfixed.contexts.compat.create_compat_context({width}, {height})
+with mesa.current():
+    from OpenGL.GL import *
+    from fuzz.helpers import *
+    check = checker(glGetError)
+{mesa_lines}
+    theirs = np.frombuffer(read_image({width}, {height}), np.uint8).reshape({height}, {width}, 4)
 {tail}'''
 
 _IMAGE_TAIL = '''over = np.abs(ours.astype(int) - theirs.astype(int)).max(axis=2)
@@ -82,7 +75,7 @@ def render(verdict: Verdict, backend: str = "egl") -> str:
         "The calls end with the fuzzer's probe (identity matrices, a few triangles); the images differ.")
     return _HEAD.format(
         title=title.replace('"""', "'''"), detail=detail, width=WIDTH, height=HEIGHT, backend=backend,
-        glfixed_lines=_lines(steps, "glfixed", "    "), mesa_lines=_lines(steps, "mesa", "        "),
+        glfixed_lines=_lines(steps, "glfixed", ""), mesa_lines=_lines(steps, "mesa", "    "),
         tail=_IMAGE_TAIL if m.kind == "image" else "",
     )
 

@@ -44,6 +44,9 @@ class Enum(int):
 
     __str__ = __repr__
 
+    def __reduce__(self):  # copy.deepcopy (glPushAttrib copies state) and pickle
+        return (Enum, (int(self), self.name))
+
 
 def E(name: str) -> Enum:
     """The GL constant ``name`` as an :class:`Enum`."""
