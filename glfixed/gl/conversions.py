@@ -26,13 +26,16 @@ def mapped_to_int(values, single_precision: bool = True) -> np.ndarray:
     v = np.asarray(values, dtype=np.float64)
     if single_precision:
         v = v.astype(np.float32).astype(np.float64)
-    scaled = np.trunc(v * float(_INT_MAX))
-    bad = ~np.isfinite(scaled) | (scaled > _INT_MAX) | (scaled < _INT_MIN)
-    return np.where(bad, _INT_MIN, np.nan_to_num(scaled)).astype(np.int64)
+    with np.errstate(invalid="ignore"):
+        scaled = np.trunc(v * float(_INT_MAX))
+        fits = (scaled <= _INT_MAX) & (scaled >= _INT_MIN)  # False for NaN too
+    return np.where(fits, scaled, _INT_MIN).astype(np.int64)
 
 
 def rounded_to_int(values) -> np.ndarray:
     """Values as the nearest integers, halves away from zero, saturated at the GLint range (NaN: 0)."""
     v = np.asarray(values, dtype=np.float64)
-    nearest = np.sign(v) * np.floor(np.abs(v) + 0.5)
-    return np.clip(np.nan_to_num(nearest, nan=0.0), _INT_MIN, _INT_MAX).astype(np.int64)
+    with np.errstate(invalid="ignore"):
+        nearest = np.copysign(np.floor(np.abs(v) + 0.5), v)
+        nearest = np.where(np.isnan(nearest), 0.0, nearest)
+    return np.clip(nearest, _INT_MIN, _INT_MAX).astype(np.int64)
