@@ -94,7 +94,15 @@ class Context:
 
 
 def create_backend(width: int, height: int, backend: str = "auto") -> tuple[Backend, str]:
-    """Make the backend called ``backend`` (see :data:`BACKENDS`) and its framebuffer."""
+    """Make the backend called ``backend`` (see :data:`BACKENDS`) and its framebuffer.
+
+    Raises ValueError, before allocating anything, for a size beyond GL_MAX_VIEWPORT_DIMS.
+    """
+    from glfixed.tracker.defaults import MAX_VIEWPORT_DIMS
+
+    if not 0 < int(width) <= MAX_VIEWPORT_DIMS[0] or not 0 < int(height) <= MAX_VIEWPORT_DIMS[1]:
+        raise ValueError(f"framebuffer size {width}x{height} is outside 1..{MAX_VIEWPORT_DIMS[0]} x "
+                         f"1..{MAX_VIEWPORT_DIMS[1]} (GL_MAX_VIEWPORT_DIMS)")
     if backend == "cpu":
         from glfixed.backends.cpu import CpuBackend
 

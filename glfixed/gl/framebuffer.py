@@ -7,6 +7,7 @@ import numpy as np
 from glfixed.constants import *  # noqa: F403
 from glfixed.errors import GLError
 from glfixed.gl._current import current_context, gl_command, outside_begin_end, tracker
+from glfixed.tracker.textures import check_allocation
 from glfixed.tracker.values import clamp01
 
 
@@ -48,6 +49,9 @@ def glReadPixels(x: int, y: int, width: int, height: int, format: int, type: int
         raise GLError(GL_INVALID_ENUM, f"glReadPixels: format {int(format):#x}")
     if type not in (GL_UNSIGNED_BYTE, GL_FLOAT):
         raise GLError(GL_INVALID_ENUM, f"glReadPixels: type {int(type):#x}")
+    components = 1 if format == GL_DEPTH_COMPONENT else len(_READ_FORMATS[format])
+    check_allocation(int(width) * int(height) * components * (4 if type == GL_FLOAT else 1),
+                     f"glReadPixels of {width}x{height}")
     context = current_context()
     if format == GL_DEPTH_COMPONENT:
         block = _window(context.read_depth(), x, y, width, height)

@@ -12,7 +12,11 @@ from glfixed.constants import *  # noqa: F403
 from glfixed.errors import GLError
 from glfixed.gl import _current
 from glfixed.gl._current import gl_command, outside_begin_end, tracker
+from glfixed.tracker.textures import check_allocation
 from glfixed.tracker.vertices import Vertices, normalized_integers
+
+#: what a drawn vertex costs glfixed in arrays (four attributes of four floats, indices)
+_BYTES_PER_VERTEX = 80
 
 
 def _vertices() -> Vertices:
@@ -213,6 +217,7 @@ def glDrawArrays(mode: int, first: int, count: int) -> None:
     if count < 0 or first < 0:
         tracker().check_outside_begin_end("glDrawArrays")
         raise GLError(GL_INVALID_VALUE, "glDrawArrays: negative first or count")
+    check_allocation(int(count) * _BYTES_PER_VERTEX, f"glDrawArrays of {count} vertices")
     tracker().draw_client_arrays(mode, np.arange(first, first + count, dtype=np.int64))
 
 
@@ -223,6 +228,7 @@ def glDrawElements(mode: int, count: int, type: int, indices) -> None:
     if count < 0:
         raise GLError(GL_INVALID_VALUE, "glDrawElements: negative count")
     Vertices.check_index_type(type)
+    check_allocation(int(count) * _BYTES_PER_VERTEX, f"glDrawElements of {count} vertices")
     t.draw_client_arrays(mode, Vertices.index_array(indices, type, count))
 
 

@@ -14,6 +14,11 @@ MAX_TEXTURE_STACK_DEPTH = 10
 MAX_TEXTURE_SIZE = 16384  # Mesa's (llvmpipe) value
 MAX_TEXTURE_LEVELS = 15  # levels 0..14 for MAX_TEXTURE_SIZE = 16384
 MAX_VIEWPORT_DIMS = (16384, 16384)
+#: the most memory one command may make glfixed allocate: a command that would need more
+#: records GL_OUT_OF_MEMORY (GL 2.1 section 2.5) before allocating anything
+MAX_ALLOCATION_BYTES = 2**30
+#: GL names are 32-bit unsigned integers
+MAX_NAME = 2**32 - 1
 
 
 def light_defaults(index: int) -> dict[int, tuple[float, ...]]:

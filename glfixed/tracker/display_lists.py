@@ -9,8 +9,11 @@ from __future__ import annotations
 
 from collections.abc import Callable
 
-from glfixed.constants import GL_COMPILE, GL_COMPILE_AND_EXECUTE, GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE
+from glfixed.constants import (
+    GL_COMPILE, GL_COMPILE_AND_EXECUTE, GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE, GL_OUT_OF_MEMORY,
+)
 from glfixed.errors import GLError
+from glfixed.tracker import defaults
 #: GL_MAX_LIST_NESTING: glCallList deeper than this is ignored (GL's minimum, Mesa's value)
 MAX_LIST_NESTING = 64
 
@@ -40,6 +43,8 @@ class DisplayLists:
         if count == 0:
             return 0
         first = self._highest + 1
+        if first + count - 1 > defaults.MAX_NAME or count * 64 > defaults.MAX_ALLOCATION_BYTES:
+            raise GLError(GL_OUT_OF_MEMORY, f"glGenLists: {count} names do not fit")
         # GL 2.1 section 5.4: the names become empty display lists (glIsList is true for them)
         self.lists.update({name: [] for name in range(first, first + count)})
         self._highest = first + count - 1
@@ -48,8 +53,8 @@ class DisplayLists:
     def delete(self, first: int, count: int) -> None:
         if count < 0:
             raise GLError(GL_INVALID_VALUE, "glDeleteLists: negative range")
-        for name in range(first, first + count):
-            self.lists.pop(name, None)
+        for name in [n for n in self.lists if first <= n < first + count]:  # not the whole range: it may be 2^31
+            del self.lists[name]
 
     def is_list(self, name: int) -> bool:
         return name in self.lists

@@ -63,6 +63,13 @@ def _enum(value) -> int:
     return int(f)
 
 
+def check_allocation(nbytes: int, what: str) -> None:
+    """GL_OUT_OF_MEMORY, before anything is allocated, for more than MAX_ALLOCATION_BYTES."""
+    if nbytes > defaults.MAX_ALLOCATION_BYTES:
+        raise GLError(GL_OUT_OF_MEMORY, f"{what} needs {nbytes} bytes; glfixed allocates at most "
+                                        f"{defaults.MAX_ALLOCATION_BYTES} for one command")
+
+
 # -- pixel unpacking ---------------------------------------------------------
 def _client_bytes(data, dtype: np.dtype) -> memoryview | np.ndarray:
     """The client's bytes: numpy arrays are converted to ``dtype`` by value (as PyOpenGL does)."""
@@ -250,6 +257,8 @@ class TextureTracker:
         n = int(n)
         if n < 0:
             raise GLError(GL_INVALID_VALUE, f"glGenTextures: n = {n} is negative")
+        if self._next + n - 1 > defaults.MAX_NAME or n * 64 > defaults.MAX_ALLOCATION_BYTES:
+            raise GLError(GL_OUT_OF_MEMORY, f"glGenTextures: {n} names do not fit")
         # GL only asks for unused names; like Mesa, glfixed hands out the ones after the largest
         # name ever used, so a deleted name is not given out again
         names = list(range(self._next, self._next + n))
@@ -359,6 +368,7 @@ class TextureTracker:
         if width > largest or height > largest:
             raise GLError(GL_INVALID_VALUE, f"size {width}x{height} exceeds {largest}, the largest at level {level}")
         base = defaults.INTERNAL_FORMATS[ifmt]
+        check_allocation(width * height * BASE_CHANNELS[base] * 4, f"a {width}x{height} texture image")
         if data is None:
             image = np.zeros((height, width, BASE_CHANNELS[base]), dtype=np.float32)
         else:
