@@ -69,12 +69,20 @@ def gluNewQuadric() -> GLUquadric:
     return GLUquadric()
 
 
+def _quadric(quad, command: str) -> GLUquadric:
+    """``quad`` itself, or TypeError: libGLU would dereference whatever it was given."""
+    if not isinstance(quad, GLUquadric):
+        raise TypeError(f"{command}: the first argument must be a quadric from gluNewQuadric(), not {type(quad).__name__}")
+    return quad
+
+
 def gluDeleteQuadric(quad: GLUquadric) -> None:
     """Delete a quadric (nothing to free in Python)."""
 
 
 def gluQuadricCallback(quad: GLUquadric, which: int, fn: Callable[[int], None] | None) -> None:
     """Set the GLU_ERROR callback, called with the GLU error code."""
+    _quadric(quad, "gluQuadricCallback")
     if which != GLU_ERROR:
         quad._error(GLU_INVALID_ENUM)
         return
@@ -83,6 +91,7 @@ def gluQuadricCallback(quad: GLUquadric, which: int, fn: Callable[[int], None] |
 
 def gluQuadricNormals(quad: GLUquadric, normals: int) -> None:
     """GLU_SMOOTH, GLU_FLAT or GLU_NONE."""
+    _quadric(quad, "gluQuadricNormals")
     if normals not in (GLU_SMOOTH, GLU_FLAT, GLU_NONE):
         quad._error(GLU_INVALID_ENUM)
         return
@@ -91,11 +100,13 @@ def gluQuadricNormals(quad: GLUquadric, normals: int) -> None:
 
 def gluQuadricTexture(quad: GLUquadric, texture: bool) -> None:
     """Generate texture coordinates or not."""
+    _quadric(quad, "gluQuadricTexture")
     quad.texture = bool(texture)
 
 
 def gluQuadricOrientation(quad: GLUquadric, orientation: int) -> None:
     """GLU_OUTSIDE or GLU_INSIDE."""
+    _quadric(quad, "gluQuadricOrientation")
     if orientation not in (GLU_OUTSIDE, GLU_INSIDE):
         quad._error(GLU_INVALID_ENUM)
         return
@@ -104,6 +115,7 @@ def gluQuadricOrientation(quad: GLUquadric, orientation: int) -> None:
 
 def gluQuadricDrawStyle(quad: GLUquadric, draw_style: int) -> None:
     """GLU_FILL, GLU_LINE, GLU_SILHOUETTE or GLU_POINT."""
+    _quadric(quad, "gluQuadricDrawStyle")
     if draw_style not in (GLU_POINT, GLU_LINE, GLU_FILL, GLU_SILHOUETTE):
         quad._error(GLU_INVALID_ENUM)
         return
@@ -121,6 +133,7 @@ def _draw(quad: GLUquadric, build: Callable[..., list]) -> None:
     from glfixed.errors import GLError
 
     t = _tracker()
+    _quadric(quad, "a GLU quadric")
     try:
         prims = build(
             normals=quad.normals,

@@ -61,6 +61,8 @@ class Renderer:
 
     # -- scene -> tracker -------------------------------------------------------
     def _record(self, scene: Scene) -> None:
+        if not isinstance(scene, Scene):
+            raise TypeError(f"render() takes a glfixed.Scene, not {type(scene).__name__}")
         if len(scene.lights) > defaults.MAX_LIGHTS:
             raise ValueError(f"at most {defaults.MAX_LIGHTS} lights, got {len(scene.lights)}")
         self.context.reset_state()

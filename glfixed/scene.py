@@ -181,6 +181,9 @@ class Mesh:
     def from_shape(cls, primitives: list[shapes.Primitive], **kwargs) -> Mesh:
         """A mesh from the glBegin/glEnd groups of a :mod:`glfixed.shapes` generator."""
         positions, normals, texcoords, groups, offset = [], [], [], [], 0
+        if isinstance(primitives, (str, bytes, np.ndarray)) or not all(
+                isinstance(p, shapes.Primitive) for p in primitives):
+            raise TypeError("Mesh.from_shape takes the Primitive list of a glfixed.shapes generator")
         for p in primitives:
             n = len(p)
             positions.append(p.position)
