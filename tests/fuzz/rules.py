@@ -334,6 +334,31 @@ COMPILE_AND_EXECUTE_BEGIN_END = Rule(
     "README Known limits (measured)", _begin_end_in_compile_and_execute)
 
 
+def _loop_with_trailing_attributes(mismatch, evidence) -> bool:
+    """Mesa 22.3.6 (measured): a GL_LINE_LOOP whose colour, normal or texture coordinates are set after its
+    last vertex loses part of its closing segment (glBegin(GL_LINE_LOOP); 3 vertices; glTexCoord2f;
+    glColor3f; glEnd)."""
+    if mismatch.kind != "image":
+        return False
+    loop = trailing = False
+    for step in evidence.steps:
+        name = step.call.name
+        if name == "glBegin":
+            loop, trailing = bool(step.call.args) and int(step.call.args[0]) == C.GL_LINE_LOOP, False
+        elif name.startswith("glVertex"):
+            trailing = False
+        elif loop and name.startswith(("glColor", "glNormal", "glTexCoord", "glMaterial")):
+            trailing = True
+        elif name == "glEnd" and loop and trailing:
+            return True
+    return False
+
+
+LINE_LOOP_TRAILING_ATTRIBUTES = Rule(
+    "Mesa 22.3.6 bug: a GL_LINE_LOOP with attributes set after its last vertex loses part of its closing segment",
+    "README Known limits (measured)", _loop_with_trailing_attributes)
+
+
 def _read_pixels_format(mismatch, evidence) -> bool:
     call = mismatch.call
     return (mismatch.kind == "error" and call is not None and call.name == "glReadPixels"
@@ -441,7 +466,7 @@ RULES: tuple[Rule, ...] = (
     NON_FINITE, LINE_ENDS, POLYGON_SPLIT, SHININESS_ZERO, COLOR_MATERIAL_BACK, FOG_BEFORE_CLAMP, GENERATE_MIPMAP_FILTER,
     SCALAR_FORM_VECTOR_PNAME, INTEGER_QUERIES_ROUND, EMPTY_LEVEL_INTERNAL_FORMAT, BOOLEANS_READ_AS_ONE,
     RECORDED_WITHOUT_EFFECT, COMPILE_AND_EXECUTE_BEGIN_END, ARRAYS_WITHOUT_VERTEX_ARRAY, READ_PIXELS_FORMAT,
-    SATURATE_DESTINATION, CALL_LISTS_TYPE,
+    SATURATE_DESTINATION, CALL_LISTS_TYPE, LINE_LOOP_TRAILING_ATTRIBUTES,
     TEMPORARY_LENIENT_COLORS, TEMPORARY_COLOR_MATERIAL_AT_DRAW, TEMPORARY_POLYGON_MODE, TEMPORARY_INERT_TESTS,
 )
 
