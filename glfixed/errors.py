@@ -44,6 +44,6 @@ class NoCurrentContextError(RuntimeError):
 
     def __init__(self) -> None:
         super().__init__(
-            "no current glfixed context: call glfixed.create_context(width, height) first "
-            "(or glutCreateWindow in a GLUT program)"
+            "no current glfixed context in this thread: call glfixed.create_context(width, height) first "
+            "(or ctx.make_current() in this thread, or glutCreateWindow in a GLUT program)"
         )

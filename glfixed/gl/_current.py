@@ -1,8 +1,9 @@
-"""The current context, as GL has one, and GL's error rule for commands."""
+"""The current context, as GL has one (one per thread), and GL's error rule for commands."""
 
 from __future__ import annotations
 
 import functools
+import threading
 from collections.abc import Callable
 from typing import TYPE_CHECKING, TypeVar
 
@@ -12,26 +13,40 @@ if TYPE_CHECKING:
     from glfixed.context import Context
     from glfixed.tracker.state import Tracker
 
-_current: Context | None = None
+class _PerThread(threading.local):
+    """The current context is per thread, as GL's is (GL 2.1 section 2.1)."""
+
+    context: Context | None = None
+
+
+_local = _PerThread()
 
 F = TypeVar("F", bound=Callable)
 
 
 def make_current(context: Context | None) -> None:
-    global _current
-    _current = context
+    """Make ``context`` current in the calling thread (None: no context)."""
+    _local.context = context
+
+
+def __getattr__(name: str):
+    if name == "_current":  # the calling thread's current context (read-only, for existing callers)
+        return _local.context
+    raise AttributeError(name)
 
 
 def current_context() -> Context:
-    if _current is None:
+    context = _local.context
+    if context is None:
         raise NoCurrentContextError()
-    return _current
+    return context
 
 
 def tracker() -> Tracker:
-    if _current is None:
+    context = _local.context
+    if context is None:
         raise NoCurrentContextError()
-    return _current.tracker
+    return context.tracker
 
 
 #: commands GL runs at once even while a display list compiles (GL 2.1 section 5.4;
