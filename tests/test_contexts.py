@@ -69,6 +69,7 @@ def test_missing_osmesa_names_the_package(monkeypatch):
         raise OSError(f"{name}: cannot open shared object file: No such file or directory")
 
     monkeypatch.setattr(headless.ctypes, "CDLL", no_library)
+    monkeypatch.setattr(headless, "_reused", lambda platform: None)  # no context kept from earlier tests
     with pytest.raises(ContextError, match="libosmesa6"):
         glfixed.create_context(8, 8, backend="osmesa")
 
@@ -79,6 +80,7 @@ def test_no_platform_at_all_says_what_to_install(monkeypatch):
 
     monkeypatch.setattr(headless.moderngl, "create_context", fail)
     monkeypatch.setattr(headless.ctypes, "CDLL", lambda *a, **k: (_ for _ in ()).throw(OSError("not found")))
+    monkeypatch.setattr(headless, "_reused", lambda platform: None)  # no context kept from earlier tests
     with pytest.raises(ContextError) as info:
         glfixed.create_context(8, 8)
     message = str(info.value)

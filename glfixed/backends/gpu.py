@@ -20,6 +20,7 @@ import numpy as np
 
 from glfixed import constants as gl
 from glfixed.backends.shader_source import build_source
+from glfixed.contexts.headless import enter, give_back
 from glfixed.frame import (
     LINES, POINTS, TRIANGLES, Clear, Draw, Frame, MaterialState, RenderState, TextureState,
 )
@@ -351,7 +352,7 @@ def _in_context(method):
 
     @functools.wraps(method)
     def wrapper(self, *args, **kwargs):
-        self.ctx.__enter__()
+        enter(self.ctx)
         return method(self, *args, **kwargs)
 
     return wrapper
@@ -674,7 +675,4 @@ class GpuBackend:
         self._ubo.release()
         self._release_fbo()
         if self.owns_context:
-            loader = getattr(self.ctx, "_glfixed_loader", None)
-            self.ctx.release()
-            if loader is not None:
-                loader.release()
+            give_back(self.ctx)
