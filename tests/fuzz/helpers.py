@@ -172,8 +172,9 @@ _READ_COMPONENTS = {C.GL_RGBA: 4, C.GL_BGRA: 4, C.GL_RGB: 3, C.GL_BGR: 3, C.GL_R
 
 
 def _pack_state(getter) -> tuple[int, int, int, int]:
-    return tuple(int(getter(p)) for p in (C.GL_PACK_ALIGNMENT, C.GL_PACK_ROW_LENGTH, C.GL_PACK_SKIP_ROWS,
-                                          C.GL_PACK_SKIP_PIXELS))
+    """The pack state (the defaults where the query fails: inside glBegin/glEnd, where glReadPixels fails too)."""
+    values = [getter(p) for p in (C.GL_PACK_ALIGNMENT, C.GL_PACK_ROW_LENGTH, C.GL_PACK_SKIP_ROWS, C.GL_PACK_SKIP_PIXELS)]
+    return tuple(int(v) if v is not None else d for v, d in zip(values, (4, 0, 0, 0)))
 
 
 def read_pixels(fn, x: int, y: int, width: int, height: int, format_: int, type_: int):
