@@ -64,13 +64,10 @@ class Context:
         return np.ascontiguousarray(self.read_color()[::-1])
 
     def save(self, path: str | Path) -> Path:
-        """Write the colour buffer to a PNG (or any format Pillow knows by the suffix)."""
-        from PIL import Image
+        """Write the colour buffer to a PNG (or any format Pillow knows by the suffix), atomically."""
+        from glfixed.image import save_image
 
-        path = Path(path)
-        path.parent.mkdir(parents=True, exist_ok=True)
-        Image.fromarray(self.image(), "RGBA").save(path)
-        return path
+        return save_image(self.image(), path, "RGBA")
 
     def resize(self, width: int, height: int) -> None:
         self.flush()

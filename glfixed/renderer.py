@@ -42,13 +42,10 @@ class Renderer:
             _current.make_current(previous)
 
     def save(self, scene: Scene, path: str | Path) -> Path:
-        """Render ``scene`` to a PNG at ``path``."""
-        from PIL import Image
+        """Render ``scene`` to a PNG at ``path`` (written to a temporary name, then renamed)."""
+        from glfixed.image import save_image
 
-        path = Path(path)
-        path.parent.mkdir(parents=True, exist_ok=True)
-        Image.fromarray(self.render(scene), "RGBA").save(path)
-        return path
+        return save_image(self.render(scene), path, "RGBA")
 
     def release(self) -> None:
         self.context.release()
