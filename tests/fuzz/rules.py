@@ -301,8 +301,9 @@ def _compile_and_execute_begin(steps) -> bool:
             executing = int(step.call.args[1]) == C.GL_COMPILE_AND_EXECUTE
         elif step.call.name == "glEndList" and step.glfixed.error == 0:
             executing = False
-        elif executing and step.call.name == "glBegin":
-            return True
+        elif executing and step.call.name in ("glBegin", "glCallList", "glCallLists"):
+            return True  # a list called there may hold a glBegin (measured: the current normal came back
+            # as uninitialised memory after replaying a vertex-less primitive in GL_COMPILE_AND_EXECUTE)
     return False
 
 
