@@ -257,3 +257,37 @@ def test_list_base_is_not_allowed_between_begin_and_end(gl):
     glEnd()
     assert glGetError() == GL_INVALID_OPERATION
     assert gl.tracker.lists.base == 0
+
+
+@pytest.mark.xfail(strict=True, reason="README Known limits: glMaterial between glBegin and glEnd applies to the "
+                                       "whole primitive (GL lights each vertex with the material current at it)")
+def test_material_between_begin_and_end_changes_only_later_vertices():
+    import glfixed
+
+    ctx = glfixed.create_context(4, 1, backend="cpu")
+    try:
+        glEnable(GL_LIGHTING)  # no lights: colour = scene ambient (0.2) x material ambient
+        glBegin(GL_POINTS)
+        glVertex2f(-0.75, 0.0)  # pixel 0: ambient 0.2 -> 0.04 -> 10
+        glMaterialfv(GL_FRONT, GL_AMBIENT, (0.0, 0.0, 0.0, 1.0))
+        glVertex2f(0.75, 0.0)  # pixel 3: ambient 0 -> 0
+        glEnd()
+        row = ctx.read_color()[0]
+        assert (int(row[0, 0]), int(row[3, 0])) == (10, 0)
+    finally:
+        ctx.release()
+
+
+def test_call_lists_takes_every_gl_name_type(gl):
+    # GL 2.1 5.4: GL_FLOAT names, and GL_2_BYTES .. GL_4_BYTES (big-endian bytes per name)
+    glNewList(258, GL_COMPILE)
+    glShadeModel(GL_FLAT)
+    glEndList()
+    for type_, data in ((GL_FLOAT, np.array([258.0], np.float32).tobytes()), (GL_2_BYTES, bytes([1, 2])),
+                        (GL_3_BYTES, bytes([0, 1, 2])), (GL_4_BYTES, bytes([0, 0, 1, 2]))):
+        glShadeModel(GL_SMOOTH)
+        glCallLists(1, type_, data)
+        assert glGetError() == GL_NO_ERROR
+        assert glGetIntegerv(GL_SHADE_MODEL) == GL_FLAT, type_
+    glCallLists(0, GL_TEXTURE_2D, b"")
+    assert glGetError() == GL_INVALID_ENUM

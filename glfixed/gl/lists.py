@@ -4,7 +4,10 @@ from __future__ import annotations
 
 import numpy as np
 
-from glfixed.constants import GL_INVALID_ENUM, GL_INVALID_VALUE, GL_UNSIGNED_BYTE, GL_UNSIGNED_INT, GL_UNSIGNED_SHORT, GL_INT, GL_BYTE, GL_SHORT
+from glfixed.constants import (
+    GL_2_BYTES, GL_3_BYTES, GL_4_BYTES, GL_BYTE, GL_FLOAT, GL_INT, GL_INVALID_ENUM, GL_INVALID_VALUE, GL_SHORT,
+    GL_UNSIGNED_BYTE, GL_UNSIGNED_INT, GL_UNSIGNED_SHORT,
+)
 from glfixed.errors import GLError
 from glfixed.gl._current import gl_command, outside_begin_end, tracker
 from glfixed.tracker.display_lists import MAX_LIST_NESTING
@@ -14,7 +17,9 @@ __all__ = [
     "glGenLists", "glDeleteLists", "glIsList", "glListBase",
 ]
 
-_NAME_TYPES = {GL_BYTE: np.int8, GL_UNSIGNED_BYTE: np.uint8, GL_SHORT: np.int16,
+#: glCallLists' name types (GL 2.1 section 5.4): the integer and float ones, and bytes per name
+_BYTE_NAMES = {GL_2_BYTES: 2, GL_3_BYTES: 3, GL_4_BYTES: 4}
+_NAME_TYPES = {GL_FLOAT: np.float32, GL_BYTE: np.int8, GL_UNSIGNED_BYTE: np.uint8, GL_SHORT: np.int16,
                GL_UNSIGNED_SHORT: np.uint16, GL_INT: np.int32, GL_UNSIGNED_INT: np.uint32}
 
 
@@ -79,12 +84,20 @@ def glCallLists(n: int, type: int, lists) -> None:  # noqa: A002
     """Run ``n`` lists whose names (plus glListBase) are in ``lists`` of ``type``."""
     if int(n) < 0:
         raise GLError(GL_INVALID_VALUE, f"glCallLists: n = {int(n)} is negative")
-    if type not in _NAME_TYPES:
+    if type not in _NAME_TYPES and type not in _BYTE_NAMES:
         raise GLError(GL_INVALID_ENUM, f"glCallLists: type {int(type):#x}")
-    if isinstance(lists, (bytes, bytearray)):
+    if type in _BYTE_NAMES:  # GL_2_BYTES ... GL_4_BYTES: big-endian unsigned bytes per name
+        width = _BYTE_NAMES[type]
+        raw = np.frombuffer(bytes(lists), np.uint8) if isinstance(lists, (bytes, bytearray)) else \
+            np.asarray(lists).reshape(-1).astype(np.uint8)
+        groups = raw[: len(raw) // width * width].reshape(-1, width).astype(np.int64)
+        names = groups @ (256 ** np.arange(width - 1, -1, -1))
+    elif isinstance(lists, (bytes, bytearray)):
         names = np.frombuffer(bytes(lists), dtype=_NAME_TYPES[type])
     else:
         names = np.asarray(lists).reshape(-1).astype(_NAME_TYPES[type])
+    if type == GL_FLOAT:
+        names = np.trunc(np.nan_to_num(names)).astype(np.int64)  # float names truncate, as C converts them
     base = tracker().lists.base
     for name in names[: int(n)]:
         _run(base + int(name))
