@@ -605,7 +605,8 @@ DISPLAY_LISTS = Family(
         cmd("glCallList", arg(st.integers(0, 7)), in_begin=True),
         cmd("glCallLists", arg(st.integers(0, 4), invalid=(-1,)),
             arg(st.sampled_from([E("GL_UNSIGNED_BYTE"), E("GL_BYTE"), E("GL_UNSIGNED_SHORT"), E("GL_SHORT"),
-                                 E("GL_UNSIGNED_INT"), E("GL_INT")]), invalid=(E("GL_FLOAT"), E("GL_TEXTURE_2D"))),
+                                 E("GL_UNSIGNED_INT"), E("GL_INT"), E("GL_FLOAT"), E("GL_2_BYTES"), E("GL_3_BYTES"),
+                                 E("GL_4_BYTES")]), invalid=(E("GL_DOUBLE"), E("GL_TEXTURE_2D"))),
             vec(4, st.integers(0, 7)), mesa="call_lists", glfixed="call_lists", in_begin=True),
         cmd("glListBase", arg(st.integers(0, 3), boundary=(-1,))),
         # glNewList/glEndList come in blocks (see fuzz.sequences); alone they test the errors
@@ -647,6 +648,7 @@ QUERIES = Family(
         Command("glGetFloatv", st.deferred(_pname_strategy).map(lambda p: (p,)), mesa="get"),
         Command("glGetIntegerv", st.deferred(_pname_strategy).map(lambda p: (p,)), mesa="get"),
         Command("glGetBooleanv", st.deferred(_pname_strategy).map(lambda p: (p,)), mesa="get"),
+        Command("glGetDoublev", st.deferred(_pname_strategy).map(lambda p: (p,)), mesa="get"),
         cmd("glGetLightfv", light, enum_arg(*LIGHT_PNAMES), mesa="get"),
         cmd("glGetLightiv", light, enum_arg(*LIGHT_PNAMES), mesa="get"),
         cmd("glGetMaterialfv", enum_arg("GL_FRONT", "GL_BACK"),

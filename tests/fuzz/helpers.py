@@ -159,8 +159,12 @@ def delete_textures(fn, n: int, names: tuple[int, ...]):
 
 def call_lists(fn, n: int, type_: int, names: tuple[int, ...]):
     """glCallLists(n, type, lists) with the names stored as ``type``."""
-    dtype = _TYPE_DTYPES.get(int(type_), np.uint8)
-    raw = np.asarray(names, dtype=np.int64).astype(dtype).tobytes() + bytes(8)
+    width = {C.GL_2_BYTES: 2, C.GL_3_BYTES: 3, C.GL_4_BYTES: 4}.get(int(type_))
+    if width:  # big-endian bytes per name
+        raw = b"".join(int(name).to_bytes(width, "big") for name in names) + bytes(8)
+    else:
+        dtype = _TYPE_DTYPES.get(int(type_), np.uint8)
+        raw = np.asarray(names, dtype=np.int64).astype(dtype).tobytes() + bytes(8)
     if is_mesa(fn):
         buffer = (ctypes.c_ubyte * len(raw)).from_buffer_copy(raw)
         return _raw(fn)(n, type_, buffer)

@@ -2,8 +2,7 @@
 
 It is the union of three lists:
 
-* ``glGetFloatv``, ``glGetIntegerv``, ``glGetBooleanv`` and ``glGetDoublev`` of every
-  pname glfixed answers (found by asking a fresh glfixed context about every GL
+* ``glGetFloatv``, ``glGetIntegerv`` and ``glGetBooleanv`` of every pname glfixed answers (found by asking a fresh glfixed context about every GL
   constant, so a pname another engineer adds is compared from the day it lands);
 * ``glIsEnabled`` of every capability glfixed knows and of the client arrays;
 * each family's own queries (glGetLight, glGetTexParameter, glIsList, ...).
@@ -19,7 +18,8 @@ from fuzz.model import Call
 from fuzz.values import E
 from glfixed import constants as C
 
-_GETTERS = ("glGetFloatv", "glGetIntegerv", "glGetBooleanv", "glGetDoublev")
+#: glGetDoublev is glGetFloatv's twin in glfixed; the sequences ask it (fuzz.families.QUERIES)
+_GETTERS = ("glGetFloatv", "glGetIntegerv", "glGetBooleanv")
 
 
 def _gl_names() -> dict[int, str]:

@@ -238,7 +238,7 @@ def _integer_rounding(mismatch, evidence) -> bool:
     f = np.asarray(floats[-1].glfixed.result, dtype=np.float64).reshape(-1)
     g = np.asarray(mismatch.glfixed, dtype=np.float64).reshape(-1)
     m = np.asarray(mismatch.mesa, dtype=np.float64).reshape(-1)[: g.size]
-    spec = np.sign(f) * np.floor(np.abs(f) + 0.5)
+    spec = np.clip(np.sign(f) * np.floor(np.abs(f) + 0.5), -(2**31), 2**31 - 1)  # saturating (GL 2.1 6.1.2)
     # Mesa's own floats may differ from glfixed's in the last bits: a few units of the mapped range
     return g.shape == f.shape and np.array_equal(g, spec) and np.allclose(m, mesa_int(f), rtol=0, atol=4096)
 
@@ -274,6 +274,23 @@ _BOOLEAN_COMMANDS = {"glDepthMask", "glColorMask", "glEdgeFlag"}
 BOOLEANS_READ_AS_ONE = Rule(
     "a GLboolean other than 0 or 1 reads back as 1 (GL 2.1 section 6.1.2); Mesa keeps the byte it was given",
     "README Known limits; GL 2.1 section 6.1.2", _booleans)
+def _material_in_begin(mismatch, evidence) -> bool:
+    if mismatch.kind != "image":
+        return False
+    inside = False
+    for step in evidence.steps:
+        if step.call.name == "glBegin":
+            inside = True
+        elif step.call.name == "glEnd":
+            inside = False
+        elif inside and step.call.name.startswith("glMaterial"):
+            return True
+    return False
+
+
+MATERIAL_IN_BEGIN = Rule(
+    "glMaterial between glBegin and glEnd applies to the whole primitive (a glfixed limit; "
+    "tests/test_state_conformance.py xfails it)", "README Known limits", _material_in_begin)
 SCALAR_FORM_VECTOR_PNAME = Rule(
     "scalar forms (glLightf, glFogi, glTexEnvf ...) reject vector pnames; Mesa pads the value with zeros",
     "README Known limits; the glLight, glLightModel, glMaterial, glFog, glTexEnv, glTexGen pages", _scalar_form)
@@ -378,15 +395,6 @@ def _saturate_destination(mismatch, evidence) -> bool:
             and mismatch.mesa == C.GL_NO_ERROR)
 
 
-def _call_lists_none(mismatch, evidence) -> bool:
-    call = mismatch.call
-    return (mismatch.kind == "error" and call is not None and call.name == "glCallLists" and int(call.args[0]) == 0
-            and mismatch.glfixed == C.GL_INVALID_ENUM and mismatch.mesa == C.GL_NO_ERROR)
-
-
-CALL_LISTS_TYPE = Rule(
-    "glCallLists checks its type even when n is 0 (GL_INVALID_ENUM, the glCallLists page); Mesa returns first",
-    "README Known limits; the glCallLists page", _call_lists_none)
 SATURATE_DESTINATION = Rule(
     "GL_SRC_ALPHA_SATURATE is a source factor only in GL 2.1 (GL_INVALID_ENUM as dfactor); Mesa accepts it",
     "README Known limits; the GL 2.1 glBlendFunc page", _saturate_destination)
@@ -466,8 +474,8 @@ TEMPORARY_COLOR_MATERIAL_AT_DRAW = Rule(
 RULES: tuple[Rule, ...] = (
     NON_FINITE, LINE_ENDS, POLYGON_SPLIT, SHININESS_ZERO, COLOR_MATERIAL_BACK, FOG_BEFORE_CLAMP, GENERATE_MIPMAP_FILTER,
     SCALAR_FORM_VECTOR_PNAME, INTEGER_QUERIES_ROUND, EMPTY_LEVEL_INTERNAL_FORMAT, BOOLEANS_READ_AS_ONE,
-    RECORDED_WITHOUT_EFFECT, COMPILE_AND_EXECUTE_BEGIN_END, ARRAYS_WITHOUT_VERTEX_ARRAY, READ_PIXELS_FORMAT,
-    SATURATE_DESTINATION, CALL_LISTS_TYPE, LINE_LOOP_TRAILING_ATTRIBUTES,
+    RECORDED_WITHOUT_EFFECT, MATERIAL_IN_BEGIN, COMPILE_AND_EXECUTE_BEGIN_END, ARRAYS_WITHOUT_VERTEX_ARRAY, READ_PIXELS_FORMAT,
+    SATURATE_DESTINATION, LINE_LOOP_TRAILING_ATTRIBUTES,
     TEMPORARY_LENIENT_COLORS, TEMPORARY_COLOR_MATERIAL_AT_DRAW, TEMPORARY_POLYGON_MODE, TEMPORARY_INERT_TESTS,
 )
 

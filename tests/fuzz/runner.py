@@ -205,6 +205,7 @@ class Runner:
         self.width, self.height = width, height
         self.glfixed = GlfixedSide(width, height, backend)
         self.mesa = MesaSide(width, height)
+        self._dump: list[tuple[Call, object]] | None = None
 
     def close(self) -> None:
         self.mesa.close()
@@ -228,11 +229,23 @@ class Runner:
             run(Call("glEnd"), "close")
         if side.compiling():
             run(Call("glEndList"), "close")
-        for query in dump():
-            run(query, "query")
+        # the dump: hundreds of plain queries, made without the general path's care
+        # (the calls are fixed, none inside glBegin/glEnd, none with client data)
+        get_error = side.get_error
+        for query, fn in self._dump_functions():
+            try:
+                result, raised = fn(*query.args), None
+            except Exception as error:  # noqa: BLE001 - a finding, as in Side.call
+                result, raised = None, f"{type(error).__name__}: {error}"
+            steps.append(Step(query, True, Outcome(result, get_error(), raised), phase="query"))
         for call in PROBE:
             run(call, "probe")
         return steps, side.image()
+
+    def _dump_functions(self) -> list[tuple[Call, object]]:
+        if self._dump is None:
+            self._dump = [(query, self.glfixed.function(query.name)) for query in dump()]
+        return self._dump
 
     def _mesa_steps(self, steps: list[Step]) -> np.ndarray:
         side = self.mesa
