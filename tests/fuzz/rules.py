@@ -288,6 +288,21 @@ def _material_in_begin(mismatch, evidence) -> bool:
     return False
 
 
+def _emulated_wrap(mismatch, evidence) -> bool:
+    if mismatch.kind != "image":
+        return False
+    emulated = {C.GL_MIRRORED_REPEAT, C.GL_CLAMP}
+    if not any(s.texture is not None and {s.texture.wrap_s, s.texture.wrap_t} & emulated
+               for s in _draw_states(evidence)):
+        return False
+    diff = np.abs(np.asarray(mismatch.glfixed, np.int16) - np.asarray(mismatch.mesa, np.int16))
+    return int(diff.max()) <= 3
+
+
+EMULATED_WRAP = Rule(
+    "GL_MIRRORED_REPEAT and GL_CLAMP are folded in the shader; where a pixel quad straddles a fold the lookup "
+    "takes explicit gradients, which llvmpipe filters up to 3 LSB apart from its own wrap", "README Known limits",
+    _emulated_wrap)
 MATERIAL_IN_BEGIN = Rule(
     "glMaterial between glBegin and glEnd applies to the whole primitive (a glfixed limit; "
     "tests/test_state_conformance.py xfails it)", "README Known limits", _material_in_begin)
@@ -474,7 +489,7 @@ TEMPORARY_COLOR_MATERIAL_AT_DRAW = Rule(
 RULES: tuple[Rule, ...] = (
     NON_FINITE, LINE_ENDS, POLYGON_SPLIT, SHININESS_ZERO, COLOR_MATERIAL_BACK, FOG_BEFORE_CLAMP, GENERATE_MIPMAP_FILTER,
     SCALAR_FORM_VECTOR_PNAME, INTEGER_QUERIES_ROUND, EMPTY_LEVEL_INTERNAL_FORMAT, BOOLEANS_READ_AS_ONE,
-    RECORDED_WITHOUT_EFFECT, MATERIAL_IN_BEGIN, COMPILE_AND_EXECUTE_BEGIN_END, ARRAYS_WITHOUT_VERTEX_ARRAY, READ_PIXELS_FORMAT,
+    RECORDED_WITHOUT_EFFECT, MATERIAL_IN_BEGIN, EMULATED_WRAP, COMPILE_AND_EXECUTE_BEGIN_END, ARRAYS_WITHOUT_VERTEX_ARRAY, READ_PIXELS_FORMAT,
     SATURATE_DESTINATION, LINE_LOOP_TRAILING_ATTRIBUTES,
     TEMPORARY_LENIENT_COLORS, TEMPORARY_COLOR_MATERIAL_AT_DRAW, TEMPORARY_POLYGON_MODE, TEMPORARY_INERT_TESTS,
 )
