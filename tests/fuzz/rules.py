@@ -319,6 +319,8 @@ _CURRENT = {C.GL_CURRENT_COLOR, C.GL_CURRENT_NORMAL, C.GL_CURRENT_TEXTURE_COORDS
 
 
 def _begin_end_in_compile_and_execute(mismatch, evidence) -> bool:
+    if mismatch.kind == "image":  # drawn with the current attributes Mesa did not update
+        return _compile_and_execute_begin(evidence.steps)
     if mismatch.kind in ("state", "result"):
         return (mismatch.call is not None and mismatch.call.name.startswith("glGet") and mismatch.call.args
                 and isinstance(mismatch.call.args[0], int) and int(mismatch.call.args[0]) in _CURRENT
@@ -346,7 +348,8 @@ def _error_in_compile_and_execute(mismatch, evidence) -> bool:
     one with an attribute after its last vertex makes the next command record GL_INVALID_OPERATION.
     glfixed reports what GL 2.1 2.6.3 says.  Applies to an error mismatch inside such a list after a glBegin,
     and to the current colour, normal and texture coordinates after such a list (a glColor in a
-    primitive without vertices leaves Mesa's current colour as it was)."""
+    primitive without vertices leaves Mesa's current colour as it was), and the pictures drawn
+    with them."""
     if mismatch.kind != "error" or mismatch.index is None:
         return False
     executing = begun = False
