@@ -81,6 +81,31 @@ def _unspecified_non_finite(mismatch, evidence) -> bool:
     return False
 
 
+def _rounding_edges(mismatch, evidence) -> bool:
+    """A boolean or integer query of computed state (a matrix, an eye-space position) where the differing
+    values sit within single-precision rounding of 0 (booleans) or of a half (integers): glfixed computes
+    in double precision, Mesa in single; GL 2.1 2.1.1 allows either."""
+    call = mismatch.call
+    if mismatch.kind not in ("state", "result") or call is None or call.name not in _FLOAT_TWIN:
+        return False
+    twin = [s for s in evidence.steps if s.call.name == _FLOAT_TWIN[call.name] and s.call.args == call.args
+            and s.glfixed.result is not None]
+    if not twin:
+        return False
+    f = np.asarray(twin[-1].glfixed.result, dtype=np.float64).reshape(-1)
+    g = np.asarray(mismatch.glfixed, dtype=np.float64).reshape(-1)
+    m = np.asarray(mismatch.mesa, dtype=np.float64).reshape(-1)[: g.size]
+    if f.shape != g.shape:
+        return False
+    slack = 1e-6 * max(1.0, float(np.max(np.abs(f))))
+    edge = np.abs(f) if call.name.endswith("Booleanv") else np.abs(np.abs(f) % 1.0 - 0.5)
+    differing = g != m
+    return bool(differing.any()) and bool(np.all(edge[differing] <= slack))
+
+
+ROUNDING_EDGES = Rule(
+    "a boolean or integer of computed state within single-precision rounding of 0 or of a half "
+    "(glfixed computes in double precision)", "GL 2.1 section 2.1.1", _rounding_edges)
 NON_FINITE = Rule(
     "non-finite input: GL leaves the results unspecified", "GL 2.1 section 2.1.1", _unspecified_non_finite)
 
@@ -490,7 +515,7 @@ TEMPORARY_COLOR_MATERIAL_AT_DRAW = Rule(
 
 #: every exemption there is
 RULES: tuple[Rule, ...] = (
-    NON_FINITE, LINE_ENDS, POLYGON_SPLIT, SHININESS_ZERO, COLOR_MATERIAL_BACK, FOG_BEFORE_CLAMP, GENERATE_MIPMAP_FILTER,
+    NON_FINITE, ROUNDING_EDGES, LINE_ENDS, POLYGON_SPLIT, SHININESS_ZERO, COLOR_MATERIAL_BACK, FOG_BEFORE_CLAMP, GENERATE_MIPMAP_FILTER,
     SCALAR_FORM_VECTOR_PNAME, INTEGER_QUERIES_ROUND, EMPTY_LEVEL_INTERNAL_FORMAT, BOOLEANS_READ_AS_ONE,
     RECORDED_WITHOUT_EFFECT, MATERIAL_IN_BEGIN, EMULATED_WRAP, COMPILE_AND_EXECUTE_BEGIN_END, ARRAYS_WITHOUT_VERTEX_ARRAY, READ_PIXELS_FORMAT,
     SATURATE_DESTINATION, LINE_LOOP_TRAILING_ATTRIBUTES,
