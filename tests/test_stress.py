@@ -124,7 +124,9 @@ def test_released_contexts_leave_no_gl_objects(backend):
         ctx.release()
     probe = glfixed.create_context(16, 16, backend=backend)  # the same GL context, reused
     try:
-        live = live_gl_objects(probe, highest=2000)
+        backend = probe.backend  # GL names only grow: count up to past the probe's own newest
+        highest = max(backend._ubo.glo, backend.fbo.glo, *(part.glo for part in backend._fbo_parts)) + 64
+        live = live_gl_objects(probe, highest=highest)
         # a deleted program still in use lives on until another is used (GL 2.1 2.15.2): the last
         # context's last program, with its two shaders
         assert live.pop("glIsProgram") <= 1 and live.pop("glIsShader") <= 2, live

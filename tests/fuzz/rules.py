@@ -395,29 +395,39 @@ COMPILE_AND_EXECUTE_BEGIN_END = Rule(
     "README Known limits (measured)", _begin_end_in_compile_and_execute)
 
 
-def _loop_with_trailing_attributes(mismatch, evidence) -> bool:
-    """Mesa 22.3.6 (measured): a GL_LINE_LOOP whose colour, normal or texture coordinates are set after its
-    last vertex loses part of its closing segment (glBegin(GL_LINE_LOOP); 3 vertices; glTexCoord2f;
-    glColor3f; glEnd)."""
+def _loop_format_grows(mismatch, evidence) -> bool:
+    """Mesa 22.3.6 (measured): a GL_LINE_LOOP whose vertex format grows after its first vertex (an attribute
+    first given then, or a glVertex with more components) draws its closing segment wrongly: part of it,
+    or none (glBegin(GL_LINE_LOOP); 3 vertices; glTexCoord2f; glColor3f; glEnd)."""
     if mismatch.kind != "image":
         return False
-    loop = trailing = False
+    loop = grew = False
+    seen: set[str] = set()
+    size = vertices = 0
     for step in evidence.steps:
         name = step.call.name
         if name == "glBegin":
-            loop, trailing = bool(step.call.args) and int(step.call.args[0]) == C.GL_LINE_LOOP, False
+            loop = bool(step.call.args) and int(step.call.args[0]) == C.GL_LINE_LOOP
+            seen, size, vertices = set(), 0, 0
+        elif not loop:
+            continue
         elif name.startswith("glVertex"):
-            trailing = False
-        elif loop and name.startswith(("glColor", "glNormal", "glTexCoord", "glMaterial")):
-            trailing = True
-        elif name == "glEnd" and loop and trailing:
-            return True
-    return False
+            n = int(name[len("glVertex")])
+            grew |= vertices > 0 and n > size
+            size, vertices = max(size, n), vertices + 1
+        elif name.startswith(_ATTRIBUTE_CALLS):
+            kind = next(a for a in _ATTRIBUTE_CALLS if name.startswith(a))
+            grew |= vertices > 0 and kind not in seen
+            seen.add(kind)
+        elif name == "glEnd":
+            loop = False
+    return grew
 
 
-LINE_LOOP_TRAILING_ATTRIBUTES = Rule(
-    "Mesa 22.3.6 bug: a GL_LINE_LOOP with attributes set after its last vertex loses part of its closing segment",
-    "README Known limits (measured)", _loop_with_trailing_attributes)
+_ATTRIBUTE_CALLS = ("glColor", "glNormal", "glTexCoord", "glMaterial")
+LINE_LOOP_FORMAT_GROWTH = Rule(
+    "Mesa 22.3.6 bug: a GL_LINE_LOOP whose vertex format grows after its first vertex draws its closing "
+    "segment wrongly", "README Known limits (measured)", _loop_format_grows)
 
 
 def _read_pixels_format(mismatch, evidence) -> bool:
@@ -518,7 +528,7 @@ RULES: tuple[Rule, ...] = (
     NON_FINITE, ROUNDING_EDGES, LINE_ENDS, POLYGON_SPLIT, SHININESS_ZERO, COLOR_MATERIAL_BACK, FOG_BEFORE_CLAMP, GENERATE_MIPMAP_FILTER,
     SCALAR_FORM_VECTOR_PNAME, INTEGER_QUERIES_ROUND, EMPTY_LEVEL_INTERNAL_FORMAT, BOOLEANS_READ_AS_ONE,
     RECORDED_WITHOUT_EFFECT, MATERIAL_IN_BEGIN, EMULATED_WRAP, COMPILE_AND_EXECUTE_BEGIN_END, ARRAYS_WITHOUT_VERTEX_ARRAY, READ_PIXELS_FORMAT,
-    SATURATE_DESTINATION, LINE_LOOP_TRAILING_ATTRIBUTES,
+    SATURATE_DESTINATION, LINE_LOOP_FORMAT_GROWTH,
     TEMPORARY_LENIENT_COLORS, TEMPORARY_COLOR_MATERIAL_AT_DRAW, TEMPORARY_POLYGON_MODE, TEMPORARY_INERT_TESTS,
 )
 
