@@ -45,7 +45,8 @@ def rotate(angle_degrees: float, x: float, y: float, z: float) -> np.ndarray:
         return np.eye(4)
     x, y, z = x / length, y / length, z / length
     a = math.radians(angle_degrees)
-    c, s = math.cos(a), math.sin(a)
+    # an infinite angle has no sine (math raises); GL must go on (GL 2.1 2.1.1): a NaN matrix, as Mesa's
+    c, s = (math.cos(a), math.sin(a)) if math.isfinite(a) else (math.nan, math.nan)
     t = 1.0 - c
     m = np.eye(4)
     m[:3, :3] = (

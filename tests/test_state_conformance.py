@@ -291,3 +291,10 @@ def test_call_lists_takes_every_gl_name_type(gl):
         assert glGetIntegerv(GL_SHADE_MODEL) == GL_FLAT, type_
     glCallLists(0, GL_TEXTURE_2D, b"")
     assert glGetError() == GL_INVALID_ENUM
+
+
+def test_an_infinite_rotation_angle_is_no_exception(gl):
+    # GL 2.1 2.1.1: non-numbers give unspecified results but must not stop the GL
+    glRotatef(float("inf"), 0.0, 0.0, 1.0)
+    assert glGetError() == GL_NO_ERROR
+    assert np.isnan(glGetFloatv(GL_MODELVIEW_MATRIX)[0, 0])
