@@ -103,6 +103,22 @@ def _rounding_edges(mismatch, evidence) -> bool:
     return bool(differing.any()) and bool(np.all(edge[differing] <= slack))
 
 
+def _vertex_outside_begin(mismatch, evidence) -> bool:
+    """The glVertex page: "Invoking glVertex outside of a glBegin/glEnd pair results in undefined behavior"
+    (glfixed ignores it; after one, Mesa's current texture coordinates kept a stale component, measured)."""
+    if mismatch.kind in ("state", "result"):
+        call = mismatch.call
+        if not (call is not None and call.name.startswith("glGet") and call.args and isinstance(call.args[0], int)
+                and int(call.args[0]) in _CURRENT):
+            return False
+    elif mismatch.kind != "image":
+        return False
+    return any(s.call.name.startswith("glVertex") and "Pointer" not in s.call.name and s.ask  # ask: outside glBegin
+               for s in evidence.steps)
+
+
+VERTEX_OUTSIDE_BEGIN = Rule(
+    "glVertex outside glBegin/glEnd: undefined behaviour", "the glVertex reference page", _vertex_outside_begin)
 ROUNDING_EDGES = Rule(
     "a boolean or integer of computed state within single-precision rounding of 0 or of a half "
     "(glfixed computes in double precision)", "GL 2.1 section 2.1.1", _rounding_edges)
@@ -525,7 +541,7 @@ TEMPORARY_COLOR_MATERIAL_AT_DRAW = Rule(
 
 #: every exemption there is
 RULES: tuple[Rule, ...] = (
-    NON_FINITE, ROUNDING_EDGES, LINE_ENDS, POLYGON_SPLIT, SHININESS_ZERO, COLOR_MATERIAL_BACK, FOG_BEFORE_CLAMP, GENERATE_MIPMAP_FILTER,
+    NON_FINITE, ROUNDING_EDGES, VERTEX_OUTSIDE_BEGIN, LINE_ENDS, POLYGON_SPLIT, SHININESS_ZERO, COLOR_MATERIAL_BACK, FOG_BEFORE_CLAMP, GENERATE_MIPMAP_FILTER,
     SCALAR_FORM_VECTOR_PNAME, INTEGER_QUERIES_ROUND, EMPTY_LEVEL_INTERNAL_FORMAT, BOOLEANS_READ_AS_ONE,
     RECORDED_WITHOUT_EFFECT, MATERIAL_IN_BEGIN, EMULATED_WRAP, COMPILE_AND_EXECUTE_BEGIN_END, ARRAYS_WITHOUT_VERTEX_ARRAY, READ_PIXELS_FORMAT,
     SATURATE_DESTINATION, LINE_LOOP_FORMAT_GROWTH,
