@@ -298,3 +298,25 @@ def test_an_infinite_rotation_angle_is_no_exception(gl):
     glRotatef(float("inf"), 0.0, 0.0, 1.0)
     assert glGetError() == GL_NO_ERROR
     assert np.isnan(glGetFloatv(GL_MODELVIEW_MATRIX)[0, 0])
+
+
+def test_attributes_after_the_last_vertex_of_a_listed_primitive_become_current(gl):
+    # GL 2.1 2.7: glColor/glNormal/glTexCoord set the current values wherever they come, so a
+    # called list leaves the last ones current (Mesa 22.3.6 keeps those of the last vertex, or
+    # answers with memory it never wrote where the primitive has no vertex: README Known limits)
+    glNewList(1, GL_COMPILE)
+    glBegin(GL_TRIANGLES)
+    glColor4f(0.0, 1.0, 0.0, 1.0)
+    glVertex3f(0.0, 0.0, 0.0)
+    glColor4f(0.25, 0.5, 0.75, 0.5)
+    glNormal3f(1.0, 0.0, 0.0)
+    glEnd()
+    glBegin(GL_POINTS)
+    glTexCoord2f(0.5, 0.25)
+    glEnd()
+    glEndList()
+    assert list(glGetFloatv(GL_CURRENT_COLOR)) == [1.0, 1.0, 1.0, 1.0]  # compiled, not executed
+    glCallList(1)
+    assert list(glGetFloatv(GL_CURRENT_COLOR)) == [0.25, 0.5, 0.75, 0.5]
+    assert list(glGetFloatv(GL_CURRENT_NORMAL)) == [1.0, 0.0, 0.0]
+    assert list(glGetFloatv(GL_CURRENT_TEXTURE_COORDS)) == [0.5, 0.25, 0.0, 1.0]

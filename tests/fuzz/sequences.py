@@ -157,6 +157,10 @@ def _list_begin_block(draw) -> list[Call]:
     glVertex4sv, glVertex4f in GL_TRIANGLES, then a one-vertex GL_QUADS, compiled 50 times,
     aborts under MALLOC_CHECK_=3), so lists get primitives whose colour, normal and texture
     coordinate come before the first vertex and whose vertices all have three components.
+    They also end with a vertex: attributes after a compiled primitive's last vertex (or in
+    one without vertices) do not reach the current state when Mesa 22.3.6 replays the list,
+    and it then answers with memory it never wrote (measured; immediate-mode blocks keep
+    covering both).
     """
     mode = draw(enum_arg(*_MODES))
     position = st.tuples(real(-1.5, 1.5), real(-1.5, 1.5), real(-1.5, 1.5)).map(lambda v: Call("glVertex3f", v))
@@ -164,8 +168,8 @@ def _list_begin_block(draw) -> list[Call]:
                      st.tuples(real(-1, 1), real(-1, 1), real(-1, 1)).map(lambda n: Call("glNormal3f", n)),
                      st.tuples(real(-1, 2), real(-1, 2)).map(lambda t: Call("glTexCoord2f", t)))
     first = [Call("glColor4f", draw(_color)), Call("glNormal3f", (0.0, 0.0, 1.0)), Call("glTexCoord2f", (0.0, 0.0))]
-    rest = draw(st.lists(pick(position, position, attribute), max_size=8))
-    return [Call("glBegin", (mode,)), *first, *rest, Call("glEnd")]
+    rest = draw(st.lists(pick(position, position, attribute), max_size=7))
+    return [Call("glBegin", (mode,)), *first, *rest, draw(position), Call("glEnd")]
 
 
 def sequences(max_items: int = 16) -> st.SearchStrategy[list[Call]]:
