@@ -66,6 +66,9 @@ vec4 snap_point(vec4 clip) {
     vec2 scale = u_viewport.zw * 0.5;
     vec2 translate = u_viewport.xy + scale;
     vec2 win = clip.xy * (1.0 / clip.w) * scale + translate;
+    // xw, yw carry GL_SUBPIXEL_BITS (8, as llvmpipe and the CPU reference) of fraction:
+    // a point within 1/512 pixel of a pixel edge is on the snapped side of it
+    win = roundEven(win * 256.0) / 256.0;
     vec2 centre = mod(u_point_size, 2.0) == 1.0 ? floor(win) + 0.5 : floor(win + 0.5);
     return vec4((centre - translate) / scale * clip.w, clip.zw);
 }

@@ -14,6 +14,8 @@ from glfixed.context import Context
 from glfixed.gl import *  # noqa: F403
 from glfixed.gl import _current
 
+BACKENDS = ("egl", "cpu", "legacy")  # as in tests/conftest.py
+
 INT_MAX = 2**31 - 1
 
 
@@ -320,3 +322,20 @@ def test_attributes_after_the_last_vertex_of_a_listed_primitive_become_current(g
     assert list(glGetFloatv(GL_CURRENT_COLOR)) == [0.25, 0.5, 0.75, 0.5]
     assert list(glGetFloatv(GL_CURRENT_NORMAL)) == [1.0, 0.0, 0.0]
     assert list(glGetFloatv(GL_CURRENT_TEXTURE_COORDS)) == [0.5, 0.25, 0.0, 1.0]
+
+
+@pytest.mark.parametrize("backend", BACKENDS)
+def test_points_snap_to_the_subpixel_grid_before_the_centre_rule(render, backend):
+    # GL 2.1 3.4 centres a width-1 point on floor(yw) + 1/2, with yw carrying GL_SUBPIXEL_BITS
+    # (8 on llvmpipe) of fraction: yw = 11.5 + 11.5 * 0.8260635 = 20.99973 snaps to 21.0
+    y = float(np.float32(0.8260635))
+
+    def scene():
+        glColor4f(1.0, 1.0, 1.0, 1.0)
+        glBegin(GL_POINTS)
+        glVertex2f(0.0, y)
+        glEnd()
+
+    image = render(backend, scene, (31, 23)).image
+    lit = np.argwhere(image[..., 3] != 0)
+    assert lit.tolist() == [[23 - 1 - 21, 15]], lit  # image row 0 is the top
