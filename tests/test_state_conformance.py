@@ -339,3 +339,43 @@ def test_points_snap_to_the_subpixel_grid_before_the_centre_rule(render, backend
     image = render(backend, scene, (31, 23)).image
     lit = np.argwhere(image[..., 3] != 0)
     assert lit.tolist() == [[23 - 1 - 21, 15]], lit  # image row 0 is the top
+
+
+@pytest.mark.parametrize("mode, now", [(GL_COMPILE, False), (GL_COMPILE_AND_EXECUTE, True)])
+def test_a_compiled_array_draw_reports_its_errors_when_the_list_is_called(gl, mode, now):
+    # GL 2.1 5.4: a compiled command's errors are the list's (Mesa: and at once under COMPILE_AND_EXECUTE),
+    # in Mesa's order (the mode before the count); glDrawElements' bad index type is GL_INVALID_ENUM
+    # (the glDrawElements page; Mesa says GL_INVALID_VALUE there: README Known limits)
+    glEnableClientState(GL_VERTEX_ARRAY)
+    glVertexPointer(3, GL_FLOAT, 0, np.zeros(12, np.float32))
+    for draw, code in ((lambda: glDrawArrays(GL_FRONT, 0, -1), GL_INVALID_ENUM),
+                       (lambda: glDrawArrays(GL_POINTS, 0, -1), GL_INVALID_VALUE),
+                       (lambda: glDrawElements(GL_POINTS, 1, GL_FLOAT, np.zeros(1, np.uint32)), GL_INVALID_ENUM),
+                       (lambda: (glBegin(GL_POINTS), glDrawArrays(GL_POINTS, 0, 1), glEnd()), GL_INVALID_OPERATION)):
+        glNewList(1, mode)
+        draw()
+        assert glGetError() == (code if now else GL_NO_ERROR)
+        glEndList()
+        glCallList(1)
+        assert (glGetError(), glGetError()) == (code, GL_NO_ERROR)
+
+
+def test_a_compiled_array_draw_keeps_the_arrays_of_compile_time():
+    # GL 2.1 5.4: the arrays are dereferenced when the draw is compiled, not when the list is called
+    import glfixed
+
+    ctx = glfixed.create_context(4, 1, backend="cpu")
+    try:
+        positions = np.array([-0.75, 0.0, 0.0], np.float32)  # pixel 0 of 4
+        glEnableClientState(GL_VERTEX_ARRAY)
+        glVertexPointer(3, GL_FLOAT, 0, positions)
+        glNewList(1, GL_COMPILE)
+        glDrawArrays(GL_POINTS, 0, 1)
+        glEndList()
+        positions[0] = 0.75  # pixel 3
+        glCallList(1)
+        assert glGetError() == GL_NO_ERROR
+        lit = ctx.read_color()[0, :, 0] > 0
+        assert lit.tolist() == [True, False, False, False]
+    finally:
+        ctx.release()

@@ -12,6 +12,7 @@ from glfixed.constants import *  # noqa: F403
 from glfixed.errors import GLError
 from glfixed.gl import _current
 from glfixed.gl._current import gl_command, outside_begin_end, tracker
+from glfixed.tracker.assembly import VERTICES_PER_PRIMITIVE
 from glfixed.tracker.textures import check_allocation
 from glfixed.tracker.vertices import Vertices, normalized_integers
 
@@ -213,7 +214,57 @@ def glDisableClientState(array: int) -> None:
 
 
 @gl_command
+def _listed_error(error: GLError) -> None:
+    """An error a compiled glDrawArrays/glDrawElements found: the list reports it when called."""
+    raise error
+
+
+@outside_begin_end
+def _listed_draw(mode: int, arrays: tuple | None) -> None:
+    """A compiled glDrawArrays/glDrawElements: its arrays as they were at compile time."""
+    tracker().draw_gathered(mode, arrays)
+
+
+def _compiling() -> bool:
+    lists = tracker().lists
+    return lists.compiling is not None and not lists.depth
+
+
+def _compile_draw(name: str, mode: int, count: int, type_: int | None, indices, first: int = 0) -> None:
+    """glDrawArrays/glDrawElements while a list compiles (GL 2.1 section 5.4).
+
+    The list keeps the arrays' contents of now; the draw, and any error it has,
+    happens when the list is called (under GL_COMPILE_AND_EXECUTE now as well).
+    Mesa's order: between glBegin and glEnd, the mode, the count, the index type.
+    """
+    t = tracker()
+    lists = t.lists
+    try:
+        t.check_outside_begin_end(name)
+        if mode not in VERTICES_PER_PRIMITIVE:
+            raise GLError(GL_INVALID_ENUM, f"{name}: not a primitive mode: {int(mode):#x}")
+        if count < 0 or first < 0:
+            raise GLError(GL_INVALID_VALUE, f"{name}: negative first or count")
+        if type_ is not None:
+            Vertices.check_index_type(type_)
+        check_allocation(int(count) * _BYTES_PER_VERTEX, f"{name} of {count} vertices")
+        arrays = t.gather_client_arrays(indices())
+    except GLError as error:
+        lists.intercept(_listed_error, (error,))
+        if lists.execute:
+            raise
+        return
+    lists.intercept(_listed_draw, (mode, arrays))
+    if lists.execute:
+        t.draw_gathered(mode, arrays)
+
+
+@gl_command
 def glDrawArrays(mode: int, first: int, count: int) -> None:
+    if _compiling():
+        _compile_draw("glDrawArrays", mode, count, None, lambda: np.arange(first, first + count, dtype=np.int64),
+                      first)
+        return
     if count < 0 or first < 0:
         tracker().check_outside_begin_end("glDrawArrays")
         raise GLError(GL_INVALID_VALUE, "glDrawArrays: negative first or count")
@@ -223,6 +274,9 @@ def glDrawArrays(mode: int, first: int, count: int) -> None:
 
 @gl_command
 def glDrawElements(mode: int, count: int, type: int, indices) -> None:
+    if _compiling():
+        _compile_draw("glDrawElements", mode, count, type, lambda: Vertices.index_array(indices, type, count))
+        return
     t = tracker()
     t.check_outside_begin_end("glDrawElements")
     if count < 0:

@@ -267,12 +267,18 @@ class Tracker:
         self.check_outside_begin_end("glDrawArrays/glDrawElements")
         if mode not in VERTICES_PER_PRIMITIVE:
             raise GLError(GL_INVALID_ENUM, f"not a primitive mode: {int(mode):#x}")
+        self.draw_gathered(mode, self.gather_client_arrays(indices))
+
+    def gather_client_arrays(self, indices: np.ndarray) -> tuple | None:
+        """The enabled client arrays' values at ``indices`` (None without GL_VERTEX_ARRAY)."""
         if GL_VERTEX_ARRAY not in self.vertices.enabled_arrays:
-            return  # no vertices: nothing is drawn, and it is no error (GL 2.1 section 2.8; Mesa)
-        position, normal, color, texcoord = self.vertices.gather(indices)
-        # a display list keeps the array contents of compile time (GL 2.1 section 5.4)
-        if not self.lists.intercept(self._emit, (mode, position, normal, color, texcoord)):
-            self._emit(mode, position, normal, color, texcoord)
+            return None  # no vertices: nothing is drawn, and it is no error (GL 2.1 section 2.8; Mesa)
+        return self.vertices.gather(indices)
+
+    def draw_gathered(self, mode: int, arrays: tuple | None) -> None:
+        """Draw what :meth:`gather_client_arrays` returned (a display list keeps that, GL 2.1 5.4)."""
+        if arrays is not None:
+            self._emit(mode, *arrays)
 
     @property
     def current_texcoord(self) -> tuple[float, float, float, float]:

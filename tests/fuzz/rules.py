@@ -457,6 +457,24 @@ READ_PIXELS_FORMAT = Rule(
     "README Known limits; the glReadPixels page", _read_pixels_format)
 
 
+_INDEX_TYPES = {C.GL_UNSIGNED_BYTE, C.GL_UNSIGNED_SHORT, C.GL_UNSIGNED_INT}
+
+
+def _listed_index_type(mismatch, evidence) -> bool:
+    """Mesa 22.3.6 compiles a glDrawElements with a bad index type into an error that glCallList reports
+    as GL_INVALID_VALUE; the glDrawElements page says GL_INVALID_ENUM (as Mesa says outside lists)."""
+    return (mismatch.kind == "error" and mismatch.glfixed == C.GL_INVALID_ENUM
+            and mismatch.mesa == C.GL_INVALID_VALUE
+            and any(s.call.name == "glDrawElements" and int(s.call.args[2]) not in _INDEX_TYPES
+                    for s in evidence.steps))
+
+
+LISTED_INDEX_TYPE = Rule(
+    "a compiled glDrawElements with a bad index type is GL_INVALID_ENUM when the list is called (the "
+    "glDrawElements page); Mesa says GL_INVALID_VALUE there", "README Known limits; the glDrawElements page",
+    _listed_index_type)
+
+
 def _saturate_destination(mismatch, evidence) -> bool:
     call = mismatch.call
     return (mismatch.kind == "error" and call is not None and call.name == "glBlendFunc"
@@ -544,7 +562,7 @@ RULES: tuple[Rule, ...] = (
     NON_FINITE, ROUNDING_EDGES, VERTEX_OUTSIDE_BEGIN, LINE_ENDS, POLYGON_SPLIT, SHININESS_ZERO, COLOR_MATERIAL_BACK, FOG_BEFORE_CLAMP, GENERATE_MIPMAP_FILTER,
     SCALAR_FORM_VECTOR_PNAME, INTEGER_QUERIES_ROUND, EMPTY_LEVEL_INTERNAL_FORMAT, BOOLEANS_READ_AS_ONE,
     RECORDED_WITHOUT_EFFECT, MATERIAL_IN_BEGIN, EMULATED_WRAP, COMPILE_AND_EXECUTE_BEGIN_END, ARRAYS_WITHOUT_VERTEX_ARRAY, READ_PIXELS_FORMAT,
-    SATURATE_DESTINATION, LINE_LOOP_FORMAT_GROWTH,
+    SATURATE_DESTINATION, LISTED_INDEX_TYPE, LINE_LOOP_FORMAT_GROWTH,
     TEMPORARY_LENIENT_COLORS, TEMPORARY_COLOR_MATERIAL_AT_DRAW, TEMPORARY_POLYGON_MODE, TEMPORARY_INERT_TESTS,
 )
 
