@@ -190,6 +190,8 @@ def test_pointer_errors_in_mesas_order(gl):
 def test_call_lists_with_negative_n_is_invalid_value(gl):
     glCallLists(-1, GL_UNSIGNED_BYTE, bytes(4))
     assert glGetError() == GL_INVALID_VALUE
+    glCallLists(-1, GL_DOUBLE, bytes(4))  # the type is checked first (Mesa's order)
+    assert glGetError() == GL_INVALID_ENUM
 
 
 def test_get_error_between_begin_and_end(gl):

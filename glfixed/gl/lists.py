@@ -82,10 +82,10 @@ def glCallList(list: int) -> None:  # noqa: A002
 @gl_command
 def glCallLists(n: int, type: int, lists) -> None:  # noqa: A002
     """Run ``n`` lists whose names (plus glListBase) are in ``lists`` of ``type``."""
+    if type not in _NAME_TYPES and type not in _BYTE_NAMES:  # before n, in Mesa's order
+        raise GLError(GL_INVALID_ENUM, f"glCallLists: type {int(type):#x}")
     if int(n) < 0:
         raise GLError(GL_INVALID_VALUE, f"glCallLists: n = {int(n)} is negative")
-    if type not in _NAME_TYPES and type not in _BYTE_NAMES:
-        raise GLError(GL_INVALID_ENUM, f"glCallLists: type {int(type):#x}")
     if type in _BYTE_NAMES:  # GL_2_BYTES ... GL_4_BYTES: big-endian unsigned bytes per name
         width = _BYTE_NAMES[type]
         raw = np.frombuffer(bytes(lists), np.uint8) if isinstance(lists, (bytes, bytearray)) else \
