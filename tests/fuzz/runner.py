@@ -88,6 +88,8 @@ class Mismatch:
     @property
     def what(self) -> str:
         """The mismatch in words (built on demand: most mismatches a rule explains are never shown)."""
+        if self.kind == "raised" and self.call is None:
+            return self.detail
         if self.kind == "raised":
             return f"{self.call!r}: glfixed raised {self.glfixed}"
         if self.kind == "error":
@@ -240,7 +242,10 @@ class Runner:
             steps.append(Step(query, True, Outcome(result, get_error(), raised), phase="query"))
         for call in PROBE:
             run(call, "probe")
-        return steps, side.image()
+        try:
+            return steps, side.image()
+        except Exception as error:  # noqa: BLE001 - a finding: GL 2.1 2.1.1 lets no input stop the GL
+            return steps, f"{type(error).__name__}: {error}"
 
     def _dump_functions(self) -> list[tuple[Call, object]]:
         if self._dump is None:
@@ -288,6 +293,10 @@ class Runner:
                 continue
             if not results_match(step.call.name, g.result, m.result):
                 yield Mismatch("state" if step.phase == "query" else "result", i, step.call, g.result, m.result)
+        if isinstance(glfixed_image, str):
+            yield Mismatch("raised", None, None, glfixed_image, None,
+                           detail=f"glfixed raised drawing the frame: {glfixed_image}")
+            return
         diff = compare_images(mesa_image, glfixed_image, atol=1, max_fraction=0.001, max_abs=3)
         if not diff.passed:
             yield Mismatch("image", None, None, glfixed_image, mesa_image, detail=f"images differ: {diff.summary()}")

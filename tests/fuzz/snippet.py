@@ -61,7 +61,7 @@ def _shown(verdict: Verdict) -> list[Step]:
     """The steps the program repeats: up to the failing call, or all but the unrelated queries."""
     m: Mismatch = verdict.mismatch
     steps = verdict.steps
-    if m.kind == "image":
+    if m.index is None:  # the image, or glfixed raising as it draws the frame
         return [s for s in steps if s.phase != "query"]
     keep = [s for s in steps[: m.index + 1] if s.phase != "query" or s is steps[m.index]]
     return keep
@@ -71,8 +71,9 @@ def render(verdict: Verdict, backend: str = "egl") -> str:
     m = verdict.mismatch
     steps = _shown(verdict)
     title = f"glfixed and Mesa differ ({m.kind}): {m.what}"
-    detail = "The last call printed is where they part." if m.kind != "image" else (
-        "The calls end with the fuzzer's probe (identity matrices, a few triangles); the images differ.")
+    detail = "The last call printed is where they part." if m.index is not None else (
+        "The calls end with the fuzzer's probe (identity matrices, a few triangles); the images differ."
+        if m.kind == "image" else "glfixed raises when it draws them (ctx.read_color()).")
     return _HEAD.format(
         title=title.replace('"""', "'''"), detail=detail, width=WIDTH, height=HEIGHT, backend=backend,
         glfixed_lines=_lines(steps, "glfixed", ""), mesa_lines=_lines(steps, "mesa", "    "),
