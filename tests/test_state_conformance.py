@@ -381,3 +381,33 @@ def test_a_compiled_array_draw_keeps_the_arrays_of_compile_time():
         assert lit.tolist() == [True, False, False, False]
     finally:
         ctx.release()
+
+
+_NON_FINITE_MODELVIEW = """
+import sys, glfixed
+from glfixed.gl import *
+for backend in sys.argv[1:]:
+    for m in ([float("nan")] + [0.0] * 15, [float("inf")] + [0.0] * 15, [float("inf")] * 16):
+        ctx = glfixed.create_context(8, 8, backend=backend)
+        glLoadMatrixf(m)
+        glEnable(GL_LIGHTING)
+        glEnable(GL_LIGHT0)
+        glBegin(GL_TRIANGLES)
+        glVertex2f(0, 0); glVertex2f(1, 0); glVertex2f(0, 1)
+        glEnd()
+        ctx.read_color()
+        assert glGetError() == GL_NO_ERROR
+        ctx.release()
+"""
+
+
+@pytest.mark.needs("egl", "legacy")
+def test_a_non_finite_modelview_draws_lit_without_stopping():
+    # GL 2.1 2.1.1: non-finite values give unspecified results but must not interrupt the GL (the
+    # normal matrix's pseudo-inverse of an infinite matrix never returned); a subprocess, so a hang fails
+    import subprocess
+    import sys
+
+    result = subprocess.run([sys.executable, "-c", _NON_FINITE_MODELVIEW, "egl", "cpu", "legacy"],
+                            capture_output=True, text=True, timeout=120)
+    assert result.returncode == 0, result.stderr[-2000:]

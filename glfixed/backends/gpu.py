@@ -255,10 +255,13 @@ def normal_matrix(modelview: np.ndarray, rescale: bool, normalize: bool) -> np.n
     f = 1 / |third row of the inverse 3x3| (GL 2.1 section 2.11.3) when
     GL_RESCALE_NORMAL is on and GL_NORMALIZE (which wins) is off."""
     m3 = np.asarray(modelview, dtype=np.float64)[:3, :3]
-    try:
-        inv = np.linalg.inv(m3)
-    except np.linalg.LinAlgError:
-        inv = np.linalg.pinv(m3)
+    if not np.isfinite(m3).all():  # unspecified results (GL 2.1 2.1.1); LAPACK's SVD may never return
+        inv = np.full((3, 3), np.nan)
+    else:
+        try:
+            inv = np.linalg.inv(m3)
+        except np.linalg.LinAlgError:
+            inv = np.linalg.pinv(m3)
     nm = inv.T
     if rescale and not normalize:
         length = np.linalg.norm(inv[2, :])

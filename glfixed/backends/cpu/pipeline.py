@@ -66,10 +66,13 @@ def _vertex_stage(draw: Draw, per_fragment: bool, two_side_lit: bool) -> tuple[_
     eye4 = obj @ mv.T
     w = eye4[:, 3:4]
     eye = eye4[:, :3] / np.where(w == 0.0, 1.0, w)
-    try:
-        inv3 = np.linalg.inv(mv[:3, :3])
-    except np.linalg.LinAlgError:
-        inv3 = np.linalg.pinv(mv[:3, :3])
+    if not np.isfinite(mv[:3, :3]).all():  # unspecified results (GL 2.1 2.1.1); LAPACK's SVD may never return
+        inv3 = np.full((3, 3), np.nan)
+    else:
+        try:
+            inv3 = np.linalg.inv(mv[:3, :3])
+        except np.linalg.LinAlgError:
+            inv3 = np.linalg.pinv(mv[:3, :3])
     # n' = n M^-1 (row vector): the inverse transpose applied to a column normal
     nrm = np.asarray(draw.normal, np.float64) @ inv3
     if st.normalize:
