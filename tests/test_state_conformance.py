@@ -411,3 +411,23 @@ def test_a_non_finite_modelview_draws_lit_without_stopping():
     result = subprocess.run([sys.executable, "-c", _NON_FINITE_MODELVIEW, "egl", "cpu", "legacy"],
                             capture_output=True, text=True, timeout=120)
     assert result.returncode == 0, result.stderr[-2000:]
+
+
+@pytest.mark.parametrize("backend", BACKENDS)
+def test_a_singular_modelview_lights_with_the_identity_normal_matrix(render, backend):
+    # GL 2.1 2.11.3 transforms normals by the inverse of the modelview's 3x3, which a zero scale
+    # does not have; Mesa then uses the identity.  n = (0.6, 0, 0.8), L = (1, 0.3, 1)/|.|:
+    # ambient 0.2 * 0.2 + diffuse 0.8 * n.L = 0.04 + 0.8 * 1.4 / 1.44568 = 0.8147 -> 207.7
+    def scene():
+        glEnable(GL_LIGHTING)
+        glEnable(GL_LIGHT0)
+        glLightfv(GL_LIGHT0, GL_POSITION, (1.0, 0.3, 1.0, 0.0))
+        glScalef(1.0, 1.0, 0.0)
+        glNormal3f(0.6, 0.0, 0.8)
+        glBegin(GL_POINTS)
+        glVertex2f(0.0625, 0.0625)  # pixel (4, 4) of 8
+        glEnd()
+
+    image = render(backend, scene, 8).image
+    expected = round((0.04 + 0.8 * 1.4 / np.sqrt(2.09)) * 255)
+    assert np.abs(image[8 - 1 - 4, 4, :3].astype(int) - expected).max() <= 1, image[3, 4]

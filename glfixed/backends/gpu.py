@@ -260,8 +260,8 @@ def normal_matrix(modelview: np.ndarray, rescale: bool, normalize: bool) -> np.n
     else:
         try:
             inv = np.linalg.inv(m3)
-        except np.linalg.LinAlgError:
-            inv = np.linalg.pinv(m3)
+        except np.linalg.LinAlgError:  # singular: GL 2.1 2.11.3 has no inverse; Mesa uses the identity
+            inv = np.eye(3)
     nm = inv.T
     if rescale and not normalize:
         length = np.linalg.norm(inv[2, :])

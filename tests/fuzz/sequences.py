@@ -95,6 +95,8 @@ def _lighting(draw) -> list[Call]:
         _valid("glEnable", enums("GL_COLOR_MATERIAL", "GL_NORMALIZE", "GL_RESCALE_NORMAL")),
         _valid("glColorMaterial", enums("GL_FRONT", "GL_BACK", "GL_FRONT_AND_BACK"),
                enums("GL_EMISSION", "GL_AMBIENT", "GL_DIFFUSE", "GL_SPECULAR", "GL_AMBIENT_AND_DIFFUSE")),
+        # normals go through the modelview's inverse, which a zero scale takes away
+        _valid("glScalef", *[st.sampled_from([0.0, 0.5, 1.0, 2.0, -1.0])] * 3),
     ]
     return calls + draw(st.lists(pick(*options), max_size=5))
 

@@ -71,8 +71,8 @@ def _vertex_stage(draw: Draw, per_fragment: bool, two_side_lit: bool) -> tuple[_
     else:
         try:
             inv3 = np.linalg.inv(mv[:3, :3])
-        except np.linalg.LinAlgError:
-            inv3 = np.linalg.pinv(mv[:3, :3])
+        except np.linalg.LinAlgError:  # singular: GL 2.1 2.11.3 has no inverse; Mesa uses the identity
+            inv3 = np.eye(3)
     # n' = n M^-1 (row vector): the inverse transpose applied to a column normal
     nrm = np.asarray(draw.normal, np.float64) @ inv3
     if st.normalize:
