@@ -431,3 +431,18 @@ def test_a_singular_modelview_lights_with_the_identity_normal_matrix(render, bac
     image = render(backend, scene, 8).image
     expected = round((0.04 + 0.8 * 1.4 / np.sqrt(2.09)) * 255)
     assert np.abs(image[8 - 1 - 4, 4, :3].astype(int) - expected).max() <= 1, image[3, 4]
+
+
+def test_a_shorter_tex_coord_fills_in_zero_zero_one(gl):
+    # GL 2.1 2.7: glTexCoord1/2/3 set the missing coordinates to 0, 0, 1 every time (Mesa 22.3.6 keeps
+    # the earlier ones after a primitive with 4-component coordinates: README Known limits)
+    for _ in range(2):
+        glBegin(GL_POINTS)
+        glTexCoord4f(0.1, 0.2, 0.3, 0.4)
+        glVertex2f(0.0, 0.0)
+        glEnd()
+        glTexCoord4f(0.1, 0.2, 0.3, 0.4)
+        glTexCoord1f(0.25)
+        assert list(glGetFloatv(GL_CURRENT_TEXTURE_COORDS)) == [0.25, 0.0, 0.0, 1.0]
+        glTexCoord3f(0.5, 0.5, 0.5)
+        assert list(glGetFloatv(GL_CURRENT_TEXTURE_COORDS)) == [0.5, 0.5, 0.5, 1.0]

@@ -441,6 +441,49 @@ def _loop_format_grows(mismatch, evidence) -> bool:
 
 
 _ATTRIBUTE_CALLS = ("glColor", "glNormal", "glTexCoord", "glMaterial")
+
+
+def _texcoord_calls(evidence) -> list[tuple[int, list[float]]]:
+    """(components, values) of each glTexCoord the sequence ran, in order."""
+    calls = []
+    for step in evidence.steps:
+        name = step.call.name
+        if name.startswith("glTexCoord") and name[10:11].isdigit() and step.glfixed.raised is None:
+            values = np.asarray(step.call.args[0] if name.endswith("v") else step.call.args, np.float32)
+            calls.append((int(name[10]), values.reshape(-1).tolist()))
+    return calls
+
+
+def _stale_texcoords(mismatch, evidence) -> bool:
+    """Mesa 22.3.6 (measured): after a primitive with texture coordinates of more components, a glTexCoord
+    with fewer can keep the earlier components instead of GL's (0, 0, 1): glBegin; glTexCoord4f(.1, .2, .3,
+    .4); glVertex2f; glEnd; glTexCoord1f(.25), twice, reads (.25, .2, .3, .4) the second time."""
+    calls = _texcoord_calls(evidence)
+    if not calls:
+        return False
+    held: list[set[float]] = [{0.0}, {0.0}, {0.0}, {1.0}]  # the values each component has had
+    shrank = False
+    for n, values in calls[:-1]:
+        shrank |= any(len(h) > 1 for h in held[n:])
+        for k in range(n):
+            held[k].add(values[k])
+    last_n = calls[-1][0]
+    shrank |= any(len(h) > 1 for h in held[last_n:])
+    if mismatch.kind in ("state", "result"):
+        call = mismatch.call
+        if not (call is not None and call.args and isinstance(call.args[0], int)
+                and int(call.args[0]) == C.GL_CURRENT_TEXTURE_COORDS):
+            return False
+        g = np.asarray(mismatch.glfixed, np.float32).reshape(-1)
+        m = np.asarray(mismatch.mesa, np.float32).reshape(-1)[: g.size]
+        differing = np.nonzero(g != m)[0]
+        return bool(differing.size) and all(k >= last_n and float(m[k]) in held[k] for k in differing)
+    return mismatch.kind == "image" and shrank and any(s.texture is not None for s in _draw_states(evidence))
+
+
+STALE_TEXCOORDS = Rule(
+    "Mesa 22.3.6 bug: a glTexCoord with fewer components than earlier ones can keep their components "
+    "instead of (0, 0, 1)", "README Known limits (measured)", _stale_texcoords)
 LINE_LOOP_FORMAT_GROWTH = Rule(
     "Mesa 22.3.6 bug: a GL_LINE_LOOP whose vertex format grows after its first vertex draws its closing "
     "segment wrongly", "README Known limits (measured)", _loop_format_grows)
@@ -562,7 +605,7 @@ RULES: tuple[Rule, ...] = (
     NON_FINITE, ROUNDING_EDGES, VERTEX_OUTSIDE_BEGIN, LINE_ENDS, POLYGON_SPLIT, SHININESS_ZERO, COLOR_MATERIAL_BACK, FOG_BEFORE_CLAMP, GENERATE_MIPMAP_FILTER,
     SCALAR_FORM_VECTOR_PNAME, INTEGER_QUERIES_ROUND, EMPTY_LEVEL_INTERNAL_FORMAT, BOOLEANS_READ_AS_ONE,
     RECORDED_WITHOUT_EFFECT, MATERIAL_IN_BEGIN, EMULATED_WRAP, COMPILE_AND_EXECUTE_BEGIN_END, ARRAYS_WITHOUT_VERTEX_ARRAY, READ_PIXELS_FORMAT,
-    SATURATE_DESTINATION, LISTED_INDEX_TYPE, LINE_LOOP_FORMAT_GROWTH,
+    SATURATE_DESTINATION, LISTED_INDEX_TYPE, LINE_LOOP_FORMAT_GROWTH, STALE_TEXCOORDS,
     TEMPORARY_LENIENT_COLORS, TEMPORARY_COLOR_MATERIAL_AT_DRAW, TEMPORARY_POLYGON_MODE, TEMPORARY_INERT_TESTS,
 )
 
