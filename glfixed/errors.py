@@ -47,3 +47,11 @@ class NoCurrentContextError(RuntimeError):
             "no current glfixed context in this thread: call glfixed.create_context(width, height) first "
             "(or ctx.make_current() in this thread, or glutCreateWindow in a GLUT program)"
         )
+
+
+class GLUTError(RuntimeError):
+    """A GLUT failure (PyOpenGL's name for GLUT's errors)."""
+
+
+class GlutError(GLUTError):
+    """A GLUT call made in the wrong order (no window, no display callback, ...)."""

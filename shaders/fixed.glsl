@@ -10,10 +10,23 @@
 //                              the equation per fragment (Phong shading)
 //   !LIGHTING                  the vertex colour (clamped), smooth or flat
 //
+// Texturing (TEXTURE: some unit textures; texture.glsl): the units apply in order
+// to the primary colour.  The colour sum then adds the secondary colour: the lit
+// specular one (SEPARATE_SPECULAR), or with lighting off and GL_COLOR_SUM on the
+// vertices' own (SECONDARY_COLOR).
+//
 // Fog (FOG = the fog mode): the vertex stage writes the fog coordinate |z_eye| (Mesa's
-// default eye-plane-absolute distance), it is interpolated, and the fragment stage
-// evaluates the factor per fragment (as Mesa does) after the colour sum, on rgb only.
-// The alpha test (ALPHA_FUNC = the comparison) then discards in 8-bit steps.
+// default eye-plane-absolute distance), or the vertex's fog coordinate as given under
+// GL_FOG_COORD_SRC = GL_FOG_COORD (FOG_COORD_SOURCE); it is interpolated, and the
+// fragment stage evaluates the factor per fragment (as Mesa does) after the colour sum,
+// on rgb only.  The alpha test (ALPHA_FUNC = the comparison) then discards in 8-bit steps.
+//
+// Pixel rectangles and bitmaps (PIXEL_RECT = PIXELS_COLOR, PIXELS_BITMAP or PIXELS_DEPTH,
+// with LIGHTING off): a window-space quad whose vertex stage passes the raster position's
+// colour, texture coordinates and fog coordinate (the raster distance) through, and whose
+// fragment stage takes the fragment's colour (PIXELS_COLOR), coverage (PIXELS_BITMAP) or
+// depth (PIXELS_DEPTH) from the image in u_pixels; texturing, fog and the alpha test then
+// run as for any fragment (glfixed/backends/gpu_pixels.py).
 //
 // Per-fragment normals: the vertex stage applies GL's rule (inverse-transpose,
 // RESCALE folded into the matrix, NORMALIZE if enabled, else as is); the
@@ -35,7 +48,21 @@
 
 #define LIT_PER_FRAGMENT (LIGHTING && PER_FRAGMENT)
 #define LIT_TWO_SIDE (LIGHTING && TWO_SIDE)
-#define HAS_TEXCOORD (TEXTURE || BUMP)
+// unit 0's texture coordinates (v_texcoord): for its texture, or the bump map's
+#define HAS_TEXCOORD (U0_TARGET || BUMP)
+// only a lit, separate-specular colour has a secondary colour to interpolate; without
+// one it is 0 and takes no varying (each varying costs llvmpipe setup per triangle)
+#ifndef STAGE_SECONDARY
+#define STAGE_SECONDARY 0         // the primitive stage captures and passes it always
+#endif
+#define HAS_SECONDARY ((LIGHTING && SEPARATE_SPECULAR) || SECONDARY_COLOR || STAGE_SECONDARY)
+
+#define PIXELS_COLOR 1
+#define PIXELS_BITMAP 2
+#define PIXELS_DEPTH 3
+#ifndef PIXEL_RECT
+#define PIXEL_RECT 0
+#endif
 
 #if FLAT && !LIT_PER_FRAGMENT
 #define SHADE flat
@@ -49,6 +76,12 @@ in vec4 in_position;
 in vec3 in_normal;
 in vec4 in_color;
 in vec4 in_texcoord;
+#if SECONDARY_COLOR
+in vec4 in_secondary_color;
+#endif
+#if FOG_COORD_SOURCE
+in float in_fog_coord;
+#endif
 
 uniform mat4 u_mvp;
 uniform mat4 u_modelview;
@@ -80,10 +113,18 @@ out float v_normal_length;
 out vec4 v_color;
 #else
 SHADE out vec4 v_front;
+#if HAS_SECONDARY
 SHADE out vec4 v_front_secondary;
+#else
+vec4 v_front_secondary;
+#endif
 #if LIT_TWO_SIDE
 SHADE out vec4 v_back;
+#if HAS_SECONDARY
 SHADE out vec4 v_back_secondary;
+#else
+vec4 v_back_secondary;
+#endif
 #endif
 #endif
 #if HAS_TEXCOORD
@@ -92,7 +133,34 @@ out vec4 v_texcoord;
 #if FOG
 out float v_fog_coord;
 #endif
+#if CLIP_PLANES
+// user clip planes in eye space (GL 2.1 section 2.12): kept where dot(plane, eye) >= 0
+uniform vec4 u_clip_planes[CLIP_PLANES];
+out float gl_ClipDistance[CLIP_PLANES];
+#endif
 
+#if PIXEL_RECT
+in vec4 in_pixel;  // (s, t) in the image, the fog coordinate
+out vec2 v_pixel;
+
+void main() {
+    gl_Position = in_position;  // already in clip coordinates (w = 1)
+    v_front = in_color;
+    v_front_secondary = vec4(0.0);
+#if HAS_TEXCOORD
+    v_texcoord = in_texcoord;
+#endif
+#if TEXTURE
+    unit_texcoords(in_position, vec4(0.0), vec3(0.0), true);
+#endif
+#if FOG
+    v_fog_coord = in_pixel.z;
+#endif
+    v_pixel = in_pixel.xy;
+}
+#elif PASSTHROUGH
+#include "passthrough.glsl"
+#else
 void main() {
     vec4 eye = u_modelview * in_position;
     vec3 n = u_normal_matrix * in_normal;
@@ -117,17 +185,34 @@ void main() {
 #endif
 #else
     v_front = clamp(in_color, 0.0, 1.0);
+#if SECONDARY_COLOR
+    v_front_secondary = vec4(clamp(in_secondary_color.rgb, 0.0, 1.0), 0.0);
+#else
     v_front_secondary = vec4(0.0);
+#endif
 #endif
 
 #if HAS_TEXCOORD
-    v_texcoord = texture_coords(in_texcoord, in_position, eye, n, u_texture_matrix);
+    v_texcoord = texture_coords(in_texcoord, in_position, eye, n, u_texture_matrix,
+                                U0_GEN_S, U0_GEN_T, U0_GEN_R, U0_GEN_Q, 0);
 #endif
-#if FOG
+#if TEXTURE
+    unit_texcoords(in_position, eye, n, false);
+#endif
+#if FOG && FOG_COORD_SOURCE
+    // the fog coordinate as given (GL 2.1 section 3.10)
+    v_fog_coord = in_fog_coord;
+#elif FOG
     // the fog coordinate: eye-plane distance |z_e|, Mesa's default (no w divide)
     v_fog_coord = abs(eye.z);
 #endif
+#if CLIP_PLANES
+    for (int i = 0; i < CLIP_PLANES; ++i) {
+        gl_ClipDistance[i] = dot(u_clip_planes[i], eye);
+    }
+#endif
 }
+#endif  // PIXEL_RECT, PASSTHROUGH
 
 #endif  // VERTEX_SHADER
 
@@ -140,10 +225,18 @@ in float v_normal_length;
 in vec4 v_color;
 #else
 SHADE in vec4 v_front;
+#if HAS_SECONDARY
 SHADE in vec4 v_front_secondary;
+#else
+const vec4 v_front_secondary = vec4(0.0);
+#endif
 #if LIT_TWO_SIDE
 SHADE in vec4 v_back;
+#if HAS_SECONDARY
 SHADE in vec4 v_back_secondary;
+#else
+const vec4 v_back_secondary = vec4(0.0);
+#endif
 #endif
 #endif
 #if HAS_TEXCOORD
@@ -152,8 +245,34 @@ in vec4 v_texcoord;
 #if FOG
 in float v_fog_coord;
 #endif
+#if PIXEL_RECT
+in vec2 v_pixel;
+uniform sampler2D u_pixels;
+#endif
 
+#if DRAW_BOTH_BUFFERS
+// glDrawBuffer(GL_FRONT_AND_BACK): the framebuffer object's front and back colour
+// attachments both get the fragment's colour (see glfixed/backends/gpu_framebuffer.py)
+layout(location = 0) out vec4 f_color;
+layout(location = 1) out vec4 f_color_second;
+#else
 out vec4 f_color;
+#endif
+
+#if POLYGON_STIPPLE
+// GL 2.1 section 3.5.6: filled polygons keep the fragments whose window (x mod 32,
+// y mod 32) bit is set; row 0 is the bottom one, bit x of a row is pixel x
+uniform uint u_polygon_stipple[32];
+uniform bool u_stipple_on;  // false for points and lines
+#endif
+
+#if PASSTHROUGH && LIT_PER_FRAGMENT && TWO_SIDE
+// the primitive pipeline says which polygon a line or point came from
+flat in float v_back_facing;
+#define FRONT_FACING (v_back_facing < 0.5)
+#else
+#define FRONT_FACING gl_FrontFacing
+#endif
 
 #if FOG
 // GL 2.1 section 3.10: the fog factor of the interpolated coordinate, per fragment
@@ -198,6 +317,14 @@ bool alpha_passes(float alpha) {
 #endif
 
 void main() {
+#if POLYGON_STIPPLE
+    if (u_stipple_on) {
+        ivec2 p = ivec2(gl_FragCoord.xy) & 31;
+        if (((u_polygon_stipple[p.y] >> uint(p.x)) & 1u) == 0u) {
+            discard;
+        }
+    }
+#endif
     vec4 primary;
     vec4 secondary;
 #if LIT_PER_FRAGMENT
@@ -207,7 +334,7 @@ void main() {
     n = bump_normal(n, P, v_texcoord);
 #endif
 #if TWO_SIDE
-    if (gl_FrontFacing) {
+    if (FRONT_FACING) {
         light_model(0, n, P, v_color, primary, secondary);
     } else {
         light_model(1, -n, P, v_color, primary, secondary);
@@ -222,10 +349,21 @@ void main() {
     primary = v_front;
     secondary = v_front_secondary;
 #endif
+#if PIXEL_RECT == PIXELS_COLOR
+    primary = texture(u_pixels, v_pixel);
+#elif PIXEL_RECT == PIXELS_BITMAP
+    if (texture(u_pixels, v_pixel).r < 0.5) {
+        discard;
+    }
+#elif PIXEL_RECT == PIXELS_DEPTH
+    gl_FragDepth = texture(u_pixels, v_pixel).r;
+#endif
 
     vec4 color = primary;
-#if TEXTURE
-    color = texture_env(primary, sample_texture(v_texcoord));
+#if TEXTURE && HAS_TEXCOORD
+    color = texture_units(primary, v_texcoord);
+#elif TEXTURE
+    color = texture_units(primary, vec4(0.0));
 #endif
     // colour sum: the separate specular colour is added after texturing
     vec3 rgb = min(color.rgb + secondary.rgb, 1.0);
@@ -239,6 +377,9 @@ void main() {
     }
 #endif
     f_color = vec4(rgb, color.a);
+#if DRAW_BOTH_BUFFERS
+    f_color_second = f_color;
+#endif
 }
 
 #endif  // FRAGMENT_SHADER

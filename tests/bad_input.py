@@ -75,8 +75,17 @@ def plausible(index: int) -> object:
 
 
 # -- what the state is --------------------------------------------------------------------
-def fingerprint(ctx: glfixed.Context) -> bytes:
-    """Everything the tracker holds that a failed call must leave alone, as bytes."""
+#: what PyOpenGL's glReadPixels and glGetTexImage set before GL sees the call (glfixed does the
+#: same, README Known limits), whether GL then accepts the call or not
+PYOPENGL_PACK_SETUP = frozenset({gl.GL_PACK_SWAP_BYTES, gl.GL_PACK_LSB_FIRST, gl.GL_PACK_ALIGNMENT,
+                                 gl.GL_PACK_SKIP_IMAGES, gl.GL_PACK_IMAGE_HEIGHT, gl.GL_PACK_ROW_LENGTH,
+                                 gl.GL_PACK_SKIP_ROWS, gl.GL_PACK_SKIP_PIXELS})
+PYOPENGL_READS = ("glReadPixels", "glGetTexImage")
+
+
+def fingerprint(ctx: glfixed.Context, pack: bool = True) -> bytes:
+    """Everything the tracker holds that a failed call must leave alone, as bytes (``pack``: the
+    pack state too)."""
     t = ctx.tracker
     snapshot = t._build_snapshot()
     parts = [
@@ -85,10 +94,15 @@ def fingerprint(ctx: glfixed.Context) -> bytes:
         repr((t.vertices.color, t.vertices.normal, t.vertices.texcoord, t.vertices.mode, sorted(t.vertices.enabled_arrays))),
         repr({a: (c.size, c.type, c.stride, c.data.tobytes()) for a, c in t.vertices.arrays.items()}),
         repr((sorted(t.lists.lists), t.lists.compiling, t.lists.base)),
-        repr((sorted(t.caps.items()), sorted((k, repr(v)) for k, v in t.raster.items()), sorted(t.pixel_store.items()))),
+        repr((sorted(t.caps.items()), sorted((k, repr(v)) for k, v in t.raster.items()),
+              # booleans by value: PyOpenGL's set-up writes 0 over a False that was there
+              sorted((k, int(v) if isinstance(v, bool) else v) for k, v in t.pixel_store.items()
+                     if pack or k not in PYOPENGL_PACK_SETUP))),
         repr((t.lighting.lights, t.lighting.materials, t.lighting.model)),
-        repr((t.textures.bindings, t.textures.env, t.textures.texgen, sorted(t.textures.reserved))),
-        repr({n: (o.target, sorted(o.params.items(), key=str), {lv: (l.data.shape, l.internal_format) for lv, l in o.levels.items()})
+        repr([(u.bindings, u.enables, vars(u.env), u.texgen) for u in t.textures.units]),
+        repr((t.textures.active, sorted(t.textures.reserved))),
+        repr({n: (o.target, sorted(o.params.items(), key=str),
+                  [{lv: (l.data.shape, l.internal_format) for lv, l in face.items()} for face in o.faces])
               for n, o in sorted(t.textures.objects.items())}),
         repr(len(t.attributes.entries)),
     ]
@@ -157,7 +171,8 @@ class Driver:
         self.log.write(f"{label}\n")
         t = self.ctx.tracker
         t.get_error()
-        before = fingerprint(self.ctx) if expect_state else None
+        pack = not getattr(fn, "__name__", "").startswith(PYOPENGL_READS)
+        before = fingerprint(self.ctx, pack) if expect_state else None
         signal.alarm(CALL_SECONDS)
         try:
             fn(*args, **(kwargs or {}))
@@ -182,7 +197,7 @@ class Driver:
         self.outcomes[outcome] = self.outcomes.get(outcome, 0) + 1
         if outcome == "MemoryError" and len(self.memory_errors) < 20:
             self.memory_errors.append(label)
-        changed = expect_state and outcome != "returned" and self.ctx.tracker is t and fingerprint(self.ctx) != before
+        changed = expect_state and outcome != "returned" and self.ctx.tracker is t and fingerprint(self.ctx, pack) != before
         if changed:
             self.violations.append(f"{label}: {outcome}, and the state changed")
         if changed or t.vertices.inside_begin_end or t.lists.compiling is not None:
@@ -297,6 +312,22 @@ class Driver:
         with self._renderer() as renderer:
             renderer.render(value)
 
+    @staticmethod
+    def _without_context(name: str, fn, quadric) -> None:
+        """Call ``fn`` with plausible arguments; where their number is wrong (a TypeError before GL
+        is reached: variadic and PyOpenGL-style signatures), with the next count up to ten."""
+        if name in _GLU_DRAWING:
+            fn(*(quadric if a is _QUADRIC else a for a in _GLU_DRAWING[name]))
+            return
+        counts = list(dict.fromkeys([*arities(fn), *range(11)]))
+        for k, n in enumerate(counts):
+            try:
+                fn(*(plausible(i) for i in range(n)))
+                return
+            except TypeError:
+                if k == len(counts) - 1:
+                    raise
+
     def no_context(self) -> None:
         """Every GL and GLU command with no current context: NoCurrentContextError naming the fix."""
         _current.make_current(None)
@@ -305,18 +336,19 @@ class Driver:
             for name, fn in public_functions():
                 if not name.startswith("glfixed.gl.") and name not in _GLU_DRAWING:
                     continue  # the other GLU calls keep their own state and need no context
-                args = _GLU_DRAWING.get(name) or tuple(plausible(i) for i in range(arities(fn)[0]))
-                args = tuple(quadric if a is _QUADRIC else a for a in args)
+                if name.startswith("glfixed.gl.glInit"):
+                    continue  # glInit<extension>() says what glfixed provides: no GL state, no context
                 self.log.write(f"{name} with no current context\n")
                 self.calls += 1
                 try:
-                    fn(*args)
+                    self._without_context(name, fn, quadric)
                 except NoCurrentContextError as error:
                     if "create_context" not in str(error):
                         self.violations.append(f"{name} with no context: the message names no fix: {error}")
+                except DOCUMENTED:
+                    pass  # the plausible arguments were wrong for it: Python's error comes before GL's
                 except Exception as error:  # noqa: BLE001
-                    if not isinstance(error, DOCUMENTED) or "context" not in str(error).lower():
-                        self.violations.append(f"{name} with no context raised {type(error).__name__}: {error}")
+                    self.violations.append(f"{name} with no context raised {type(error).__name__}: {error}")
                 else:
                     self.violations.append(f"{name} with no current context returned instead of raising")
         finally:

@@ -12,7 +12,9 @@ Every frame must match: at most 1% of pixels more than 2 LSB apart (the issue's 
 for whole programs; both sides rasterize with llvmpipe).
 
 A program's first lines may set ``# frames: N`` and ``# keys: ...`` (the
-``GLFIXED_GLUT_KEYS`` syntax; key ``i`` is typed before frame ``i``).
+``GLFIXED_GLUT_KEYS`` syntax; key ``i`` is typed before frame ``i``; a
+``<MENU:BUTTON:PATH>`` token chooses a menu entry there, on freeglut through the
+driver's record of the program's menus).
 """
 
 from __future__ import annotations
@@ -56,8 +58,12 @@ def test_program_matches_freeglut_and_mesa(program: Path, tmp_path: Path, displa
     source = program.read_text()
     frames, keys = int(header(source, "frames", "1")), header(source, "keys", "")
 
+    # Mesa 22.3 gives windows sRGB formats when it exposes EXT_framebuffer_sRGB, and its
+    # glAccum then works in linear light although GL_FRAMEBUFFER_SRGB is off: without
+    # the extension the window keeps the linear format GL 2.1 describes (test_accum.py)
     real = run([str(DRIVER), str(program), str(tmp_path / "freeglut"), str(frames), keys], tmp_path,
-               DISPLAY=display, PYOPENGL_PLATFORM=None)
+               DISPLAY=display, PYOPENGL_PLATFORM=None,
+               MESA_EXTENSION_OVERRIDE="-GL_EXT_framebuffer_sRGB -GL_ARB_framebuffer_sRGB")
     assert real.returncode == 0, f"freeglut run failed:\n{real.stdout}\n{real.stderr}"
 
     swapped = tmp_path / program.name

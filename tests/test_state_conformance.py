@@ -107,7 +107,7 @@ def test_get_reads_client_array_enables(gl):
     assert glGetError() == GL_NO_ERROR
 
 
-def test_read_pixels_honours_the_pack_state():
+def test_read_pixels_packs_as_pyopengl_does():
     import glfixed
 
     ctx = glfixed.create_context(4, 4, backend="cpu")
@@ -115,19 +115,47 @@ def test_read_pixels_honours_the_pack_state():
         glClearColor(1.0, 0.0, 0.0, 1.0)
         glClear(GL_COLOR_BUFFER_BIT)
         assert glReadPixels(0, 0, 0, 0, GL_RGB, GL_UNSIGNED_BYTE) == b""  # an empty block, not an exception
+        assert glReadPixels(0, 0, 2, 1, GL_RGB, GL_UNSIGNED_BYTE) == bytes([255, 0, 0] * 2)
         glPixelStorei(GL_PACK_ALIGNMENT, 4)
         glPixelStorei(GL_PACK_ROW_LENGTH, 5)
         glPixelStorei(GL_PACK_SKIP_ROWS, 1)
         glPixelStorei(GL_PACK_SKIP_PIXELS, 1)
+        # PyOpenGL's glReadPixels sets the alignment to 1 (and the swap, LSB-first and 3D
+        # parameters to 0) before the call and leaves the row length and skips: rows 15 bytes
+        # apart (5 pixels of 3 bytes), one row and one pixel skipped (GL 2.1 section 4.3.2)
         data = glReadPixels(0, 0, 3, 2, GL_RGB, GL_UNSIGNED_BYTE)
-        # rows 16 bytes apart (5 pixels x 3 bytes, aligned to 4), one row and one pixel skipped
-        assert len(data) == 48
+        assert [glGetIntegerv(p) for p in (GL_PACK_ALIGNMENT, GL_PACK_ROW_LENGTH, GL_PACK_SKIP_ROWS,
+                                          GL_PACK_SKIP_PIXELS)] == [1, 5, 1, 1]
+        assert len(data) == 3 * 15
         for row in range(2):
-            start = (1 + row) * 16 + 3
+            start = (1 + row) * 15 + 3
             assert data[start : start + 9] == bytes([255, 0, 0] * 3)
-            assert data[(1 + row) * 16 : start] == bytes(3)
+            assert data[(1 + row) * 15 : start] == bytes(3)
+        assert data[:15] == bytes(15)
     finally:
         ctx.release()
+
+
+def test_integer_queries_map_secondary_colours(gl):
+    # GL 2.1 6.1.2: colours map to the integer range, 1.0 to 2^31 - 1 (Mesa: the same)
+    assert list(glGetIntegerv(GL_CURRENT_SECONDARY_COLOR)) == [0, 0, 0, 2**31 - 1]
+    assert list(glGetIntegerv(GL_CURRENT_RASTER_SECONDARY_COLOR)) == [0, 0, 0, 2**31 - 1]
+
+
+def test_polygon_offset_with_a_bad_value_changes_nothing(gl):
+    glPolygonOffset(2.0, 3.0)
+    with pytest.raises(ValueError):
+        glPolygonOffset(5.0, "x")
+    assert glGetFloatv(GL_POLYGON_OFFSET_FACTOR) == 2.0 and glGetFloatv(GL_POLYGON_OFFSET_UNITS) == 3.0
+
+
+def test_glu_objects_are_checked(gl):
+    from glfixed.glu import gluBeginCurve, gluTessVertex
+
+    with pytest.raises(TypeError, match="gluNewTess"):
+        gluTessVertex(None, (0.0, 0.0, 0.0))
+    with pytest.raises(TypeError, match="gluNewNurbsRenderer"):
+        gluBeginCurve("a nurbs")
 
 
 def test_names_continue_after_the_largest_like_mesa(gl):
@@ -446,3 +474,4 @@ def test_a_shorter_tex_coord_fills_in_zero_zero_one(gl):
         assert list(glGetFloatv(GL_CURRENT_TEXTURE_COORDS)) == [0.25, 0.0, 0.0, 1.0]
         glTexCoord3f(0.5, 0.5, 0.5)
         assert list(glGetFloatv(GL_CURRENT_TEXTURE_COORDS)) == [0.5, 0.5, 0.5, 1.0]
+

@@ -82,7 +82,6 @@ def _gl_function(ctx: glfixed.Context, name: str):
 
 _OBJECT_KINDS = ("glIsBuffer", "glIsTexture", "glIsFramebuffer", "glIsRenderbuffer", "glIsVertexArray",
                  "glIsProgram", "glIsShader", "glIsSampler")
-_OBJECT_KINDS_LEFT = tuple(k for k in _OBJECT_KINDS if k not in ("glIsProgram", "glIsShader"))
 
 
 def live_gl_objects(ctx: glfixed.Context, highest: int) -> dict[str, int]:
@@ -112,29 +111,52 @@ def test_create_release_cycles_keep_memory_flat(backend):
     assert growth < MAX_GROWTH, f"{CYCLES} cycles on {backend} kept {growth / 2**20:.1f} MB"
 
 
-@pytest.mark.parametrize("backend", [pytest.param(b, marks=pytest.mark.needs(b)) for b in ("egl", "osmesa")])
-def test_released_contexts_leave_no_gl_objects(backend):
-    # a released glfixed context frees every GL object its backend made; the GL context
-    # itself is kept for the next glfixed context of the thread (moderngl leaks released
-    # ones), so what was left behind would show there
-    for i in range(30):
+def _newest_names(ctx: glfixed.Context) -> int:
+    """A name above every object the context's GL has made: GL names only grow, so one fresh
+    object of each kind, made and freed here, is newer than all the others of its kind."""
+    gl = ctx.backend.ctx
+    gl.__enter__()
+    program = gl.program(vertex_shader="#version 330\nin vec2 p; void main() { gl_Position = vec4(p, 0, 1); }",
+                         fragment_shader="#version 330\nout vec4 c; void main() { c = vec4(1); }")
+    buffer = gl.buffer(reserve=8)
+    vao = gl.vertex_array(program, [(buffer, "2f", "p")])
+    texture, renderbuffer = gl.texture((1, 1), 4), gl.renderbuffer((1, 1))
+    framebuffer, sampler = gl.framebuffer([renderbuffer]), gl.sampler()
+    made = (program, buffer, vao, texture, renderbuffer, framebuffer, sampler)
+    # (a program's shaders share its name space; moderngl keeps a sampler's name private)
+    highest = max(getattr(o, "glo", getattr(o, "_glo", 0)) for o in made) + 8
+    for o in reversed(made):
+        o.release()
+    return highest
+
+
+def _census(backend: str, cycles: int) -> dict[str, int]:
+    for i in range(cycles):
         ctx = glfixed.create_context(16, 16, backend=backend)
         lit_textured_scene(i % 3)
         ctx.read_color()
         ctx.release()
     probe = glfixed.create_context(16, 16, backend=backend)  # the same GL context, reused
     try:
-        backend = probe.backend  # GL names only grow: count up to past the probe's own newest
-        highest = max(backend._ubo.glo, backend.fbo.glo, *(part.glo for part in backend._fbo_parts)) + 64
-        live = live_gl_objects(probe, highest=highest)
-        # a deleted program still in use lives on until another is used (GL 2.1 2.15.2): the last
-        # context's last program, with its two shaders
-        assert live.pop("glIsProgram") <= 1 and live.pop("glIsShader") <= 2, live
-        # the probe's own backend: its uniform buffer, framebuffer and two renderbuffers
-        assert live == {**dict.fromkeys(_OBJECT_KINDS_LEFT, 0), "glIsBuffer": 1, "glIsFramebuffer": 1,
-                        "glIsRenderbuffer": 2}, live
+        return live_gl_objects(probe, highest=_newest_names(probe))
     finally:
         probe.release()
+
+
+@pytest.mark.parametrize("backend", [pytest.param(b, marks=pytest.mark.needs(b)) for b in ("egl", "osmesa")])
+def test_released_contexts_leave_no_gl_objects(backend):
+    # a released glfixed context frees every GL object its backend made; the GL context
+    # itself is kept for the next glfixed context of the thread (moderngl leaks released
+    # ones), so what was left behind would show there: after 30 more cycles a fresh
+    # context's GL holds what it held after one
+    after_one = _census(backend, 1)
+    after_many = _census(backend, 30)
+    # a deleted program still in use lives on until another is used (GL 2.1 2.15.2): the last
+    # context's last program, with its shaders
+    for kind in ("glIsProgram", "glIsShader"):
+        assert after_many.pop(kind) <= after_one.pop(kind) + (1 if kind == "glIsProgram" else 2), (after_one, after_many)
+    assert after_many == after_one
+    assert after_one["glIsFramebuffer"] >= 1 and after_one["glIsRenderbuffer"] >= 1  # the probe's own, counted
 
 
 # -- several contexts ----------------------------------------------------------------------------

@@ -4,8 +4,12 @@
 Structural facts of a :class:`~glfixed.frame.RenderState` (which lights are on and
 of which kind, two-side, shade model, colour-material mapping, texture format and
 environment, texgen modes, ...) become ``#define``s that select a cached program;
-every number goes into one std140 uniform block (``FixedState``) that is rewritten
-only when the draw's state snapshot changes.  Matrices are per-draw uniforms.
+every number goes into one std140 uniform block (``FixedState``), packed only when
+the draw's state snapshot changes and kept by content in a buffer of its own.
+Matrices are per-draw uniforms; a run of draws that differ only in their
+matrices, materials and light colours is issued as one batch
+(:mod:`~glfixed.backends.runs`).  Vertex data of uncached draws streams through
+orphaned buffers; reads take only the rectangle asked for.
 """
 
 from __future__ import annotations
@@ -19,18 +23,26 @@ import moderngl
 import numpy as np
 
 from glfixed import constants as gl
+from glfixed.backends import runs
+from glfixed.backends.gpu_accum import AccumBuffer
+from glfixed.backends.gpu_framebuffer import GpuFramebuffer, both_buffers
+from glfixed.backends.gpu_primitives import PrimitiveStage, needs_primitive_stage
 from glfixed.backends.shader_source import build_source
 from glfixed.contexts.headless import enter, give_back
 from glfixed.frame import (
-    LINES, POINTS, TRIANGLES, Clear, Draw, Frame, MaterialState, RenderState, TextureState,
+    LINES, POINTS, TRIANGLES, Accum, Clear, CopyPixels, Draw, Frame, FramebufferConfig, LightState, MaterialState,
+    PixelRect, RenderState, SwapBuffers, TextureState,
 )
+from glfixed.backends.gpu_pixels import PixelRects
+from glfixed.backends import gpu_units
 
 #: the program source (split into stages by VERTEX_SHADER / FRAGMENT_SHADER)
 PROGRAM_SOURCE = "fixed.glsl"
 BLOCK_NAME = "FixedState"
 BLOCK_BINDING = 0
-TEXTURE_UNIT = 0
-BUMP_UNIT = 1
+TEXTURE_UNIT = 0  # texture unit i samples from GL texture unit i
+MAX_TEXTURE_UNITS = gpu_units.MAX_TEXTURE_UNITS
+BUMP_UNIT = MAX_TEXTURE_UNITS
 MAX_LIGHTS = 8
 
 # std140 layout of FixedState, in vec4 rows (see shaders/common.glsl)
@@ -38,18 +50,15 @@ _MATERIAL_ROWS = 6
 _LIGHT_ROWS = 12
 _ROW_SCENE_AMBIENT = 2 * _MATERIAL_ROWS
 _ROW_ENV_COLOR = _ROW_SCENE_AMBIENT + 1
-_ROW_MISC = _ROW_ENV_COLOR + 1
-_ROW_TEXGEN_OBJECT = _ROW_MISC + 1
-_ROW_TEXGEN_EYE = _ROW_TEXGEN_OBJECT + 4
-_ROW_LIGHTS = _ROW_TEXGEN_EYE + 4
+_ROW_MISC = _ROW_ENV_COLOR + MAX_TEXTURE_UNITS
+_ROW_UNIT_PARAMS = _ROW_MISC + 1
+_ROW_TEXGEN_OBJECT = _ROW_UNIT_PARAMS + MAX_TEXTURE_UNITS
+_ROW_TEXGEN_EYE = _ROW_TEXGEN_OBJECT + 4 * MAX_TEXTURE_UNITS
+_ROW_LIGHTS = _ROW_TEXGEN_EYE + 4 * MAX_TEXTURE_UNITS
 _ROW_FOG_PARAMS = _ROW_LIGHTS + MAX_LIGHTS * _LIGHT_ROWS
 _ROW_FOG_COLOR = _ROW_FOG_PARAMS + 1
 BLOCK_ROWS = _ROW_FOG_COLOR + 1
 BLOCK_SIZE = BLOCK_ROWS * 16
-
-# wrap handling: (shader emulation code, sampler wrap) -- codes as in common.glsl
-_WRAP_HW, _WRAP_MIRROR, _WRAP_CLAMP = 0, 1, 2
-_NEAREST_MIN = (gl.GL_NEAREST, gl.GL_NEAREST_MIPMAP_NEAREST, gl.GL_NEAREST_MIPMAP_LINEAR)
 
 _DEPTH_FUNCS = {
     gl.GL_NEVER: "0", gl.GL_LESS: "<", gl.GL_EQUAL: "==", gl.GL_LEQUAL: "<=",
@@ -60,6 +69,9 @@ _MODES = {POINTS: moderngl.POINTS, LINES: moderngl.LINES, TRIANGLES: moderngl.TR
 
 _VERTEX_FORMAT = "4f 3f 4f 4f"
 _VERTEX_ATTRIBUTES = ("in_position", "in_normal", "in_color", "in_texcoord")
+#: GL 3's GL_CLIP_DISTANCE0 is the enum of GL_CLIP_PLANE0; gl_ClipDistance[i] needs it enabled
+GL_CLIP_DISTANCE0 = gl.GL_CLIP_PLANE0
+MAX_CLIP_DISTANCES = 8
 
 
 # ---------------------------------------------------------------------------
@@ -79,41 +91,10 @@ def _color_material_flags(state: RenderState) -> dict[str, bool]:
     return {f"CM_{face}_{prop}": True for face in faces for prop in props}
 
 
-def _is_nearest(tex: TextureState) -> bool:
-    return tex.mag_filter == gl.GL_NEAREST and tex.min_filter in _NEAREST_MIN
-
-
 def point_width(size: float) -> float:
     """The whole width a non-antialiased point rasterizes at: the nearest integer,
     halves rounding down as Mesa's legacy pipeline does (2.5 -> 2), at least 1."""
     return float(max(1, math.ceil(size - 0.5)))
-
-
-def _wrap_plan(wrap: int, tex: TextureState) -> tuple[int, str]:
-    """(shader emulation, sampler wrap 'repeat' | 'edge' | 'border') for one axis.
-
-    MIRRORED_REPEAT is folded in the shader and sampled clamped to edge, which
-    filters exactly as mirrored repeat does.  GL 1.x CLAMP clamps the coordinate
-    to [0, 1] and samples with the border, so LINEAR blends half the border in at
-    the edges; with nearest filtering that equals CLAMP_TO_EDGE.
-    """
-    if wrap == gl.GL_REPEAT:
-        return _WRAP_HW, "repeat"
-    if wrap == gl.GL_CLAMP_TO_EDGE:
-        return _WRAP_HW, "edge"
-    if wrap == gl.GL_CLAMP_TO_BORDER:
-        return _WRAP_HW, "border"
-    if wrap == gl.GL_MIRRORED_REPEAT:
-        return _WRAP_MIRROR, "edge"
-    if wrap == gl.GL_CLAMP:
-        return (_WRAP_HW, "edge") if _is_nearest(tex) else (_WRAP_CLAMP, "border")
-    raise ValueError(f"unknown texture wrap mode 0x{wrap:04X}")
-
-
-def _tex_wraps(tex: TextureState) -> tuple[tuple[int, str], tuple[int, str]]:
-    s = _wrap_plan(tex.wrap_s, tex)
-    t = _wrap_plan(tex.wrap_t, tex) if tex.target == gl.GL_TEXTURE_2D else (_WRAP_HW, "edge")
-    return s, t
 
 
 def program_defines(state: RenderState) -> dict[str, Any]:
@@ -138,31 +119,34 @@ def program_defines(state: RenderState) -> dict[str, Any]:
         d["PHONG_REFLECTION"] = state.specular_model == gl.GL_PHONG_REFLECTION_GLFIXED
         if state.color_material:
             d.update(_color_material_flags(state))
-    tex = state.texture
     bump = state.bump_map if per_fragment else None
-    if tex is not None:
-        d["TEXTURE"] = True
-        d["TEX_1D"] = tex.target == gl.GL_TEXTURE_1D
-        d["TEX_BASE"] = tex.base_format
-        d["TEX_ENV"] = tex.env_mode
-        (ws, _), (wt, _) = _tex_wraps(tex)
-        d["WRAP_S"] = ws
-        d["WRAP_T"] = wt
+    d.update(gpu_units.unit_defines(state, bump is not None))
     if bump is not None:
         d["BUMP"] = True
         d["BUMP_CHANNEL"] = 3 if bump.base_format == gl.GL_ALPHA else 0
-    sphere = False
-    if tex is not None or bump is not None:
-        for name, gen in zip("STRQ", state.texgen):
-            if gen.enabled:
-                d[f"TEXGEN_{name}"] = gen.mode
-                sphere |= gen.mode == gl.GL_SPHERE_MAP
-    if lighting or sphere:
+    if lighting or gpu_units.uses_reflection(state):
         d["NORMALIZE"] = state.normalize
+    if state.uses_secondary_color:
+        d["SECONDARY_COLOR"] = True
     if state.fog:
         d["FOG"] = state.fog_mode
+        if state.fog_coord_source:
+            d["FOG_COORD_SOURCE"] = True
     if state.alpha_test and state.alpha_func != gl.GL_ALWAYS:
         d["ALPHA_FUNC"] = state.alpha_func
+    if both_buffers(state):
+        d["DRAW_BOTH_BUFFERS"] = True
+    d.update(geometry_defines(state))
+    return d
+
+
+def geometry_defines(state: RenderState) -> dict[str, Any]:
+    """User clip planes (how many) and the polygon stipple."""
+    d: dict[str, Any] = {}
+    if state.clip_planes:
+        d["CLIP_PLANES"] = len(state.clip_planes)
+    if state.polygon_stipple is not None:
+        d["POLYGON_STIPPLE"] = True
     return d
 
 
@@ -194,44 +178,41 @@ def pack_state(state: RenderState) -> bytes:
     rows = np.zeros((BLOCK_ROWS, 4), dtype=np.float64)
     acs = _rgba(state.light_model_ambient)
     mats: tuple[MaterialState, MaterialState] = (state.front_material, state.back_material)
-    for f, m in enumerate(mats):
-        r = f * _MATERIAL_ROWS
-        rows[r + 0] = m.emission
-        rows[r + 1] = m.ambient
-        rows[r + 2] = m.diffuse
-        rows[r + 3] = m.specular
-        rows[r + 4] = _rgba(m.emission) + _rgba(m.ambient) * acs
-        rows[r + 5, 0] = m.shininess
+    # (face, emission/ambient/diffuse/specular, rgba)
+    colours = np.array([(m.emission, m.ambient, m.diffuse, m.specular) for m in mats], dtype=np.float64)
+    material_rows = rows[: 2 * _MATERIAL_ROWS].reshape(2, _MATERIAL_ROWS, 4)
+    material_rows[:, :4] = colours
+    material_rows[:, 4] = colours[:, 0] + colours[:, 1] * acs
+    material_rows[:, 5, 0] = (mats[0].shininess, mats[1].shininess)
     rows[_ROW_SCENE_AMBIENT] = acs
-    if state.texture is not None:
-        rows[_ROW_ENV_COLOR] = state.texture.env_color
+    gpu_units.pack_units(rows, state, _ROW_ENV_COLOR, _ROW_UNIT_PARAMS, _ROW_TEXGEN_OBJECT, _ROW_TEXGEN_EYE)
     rows[_ROW_MISC, 0] = state.bump_scale
     rows[_ROW_MISC, 1] = alpha_ref_fixed(state.alpha_ref)
     rows[_ROW_FOG_PARAMS] = fog_params(state)
     rows[_ROW_FOG_COLOR] = np.clip(_rgba(state.fog_color), 0.0, 1.0)
-    for c, gen in enumerate(state.texgen[:4]):
-        rows[_ROW_TEXGEN_OBJECT + c] = gen.object_plane
-        rows[_ROW_TEXGEN_EYE + c] = gen.eye_plane
     enabled = [light for light in state.lights if light.enabled][:MAX_LIGHTS]
-    for k, light in enumerate(enabled):
-        r = _ROW_LIGHTS + k * _LIGHT_ROWS
-        pos = np.asarray(light.position, dtype=np.float64)
-        if light.directional:
-            rows[r + 0, :3] = _normalized(pos[:3])
-        else:
-            rows[r + 0] = pos
-        rows[r + 1, :3] = _normalized(light.spot_direction)
-        rows[r + 1, 3] = math.cos(math.radians(light.spot_cutoff))
-        rows[r + 2] = (light.spot_exponent, light.constant_attenuation,
-                       light.linear_attenuation, light.quadratic_attenuation)
-        rows[r + 3] = light.ambient
-        rows[r + 4] = light.diffuse
-        rows[r + 5] = light.specular
-        for f, m in enumerate(mats):
-            rows[r + 6 + f] = _rgba(m.ambient) * _rgba(light.ambient)
-            rows[r + 8 + f] = _rgba(m.diffuse) * _rgba(light.diffuse)
-            rows[r + 10 + f] = _rgba(m.specular) * _rgba(light.specular)
+    if enabled:
+        k = len(enabled)
+        light_rows = rows[_ROW_LIGHTS : _ROW_LIGHTS + k * _LIGHT_ROWS].reshape(k, _LIGHT_ROWS, 4)
+        light_rows[:, :6] = [_light_rows(light) for light in enabled]
+        # the products a_cm a_cli, d_cm d_cli, s_cm s_cli: (light, property, face, rgba)
+        products = light_rows[:, 3:6, None, :] * colours[None, :, 1:4, :].transpose(0, 2, 1, 3)
+        light_rows[:, 6:12] = products.reshape(k, 6, 4)
     return rows.astype(np.float32).tobytes()
+
+
+@functools.lru_cache(maxsize=64)
+def _light_rows(light: LightState) -> tuple[tuple[float, ...], ...]:
+    """The first six FixedState rows of one light: position (a directional light's
+    normalised direction), spot direction and cutoff, attenuation, its three colours."""
+    pos = np.asarray(light.position, dtype=np.float64)
+    position = (*_normalized(pos[:3]), 0.0) if light.directional else tuple(pos)
+    return (
+        tuple(float(x) for x in position),
+        (*(float(x) for x in _normalized(light.spot_direction)), math.cos(math.radians(light.spot_cutoff))),
+        (light.spot_exponent, light.constant_attenuation, light.linear_attenuation, light.quadratic_attenuation),
+        tuple(light.ambient), tuple(light.diffuse), tuple(light.specular),
+    )
 
 
 def fog_params(state: RenderState) -> tuple[float, float, float, float]:
@@ -253,45 +234,69 @@ def alpha_ref_fixed(ref: float) -> float:
 def normal_matrix(modelview: np.ndarray, rescale: bool, normalize: bool) -> np.ndarray:
     """Inverse-transpose of the modelview 3x3 (float64), times GL's rescale factor
     f = 1 / |third row of the inverse 3x3| (GL 2.1 section 2.11.3) when
-    GL_RESCALE_NORMAL is on and GL_NORMALIZE (which wins) is off."""
-    m3 = np.asarray(modelview, dtype=np.float64)[:3, :3]
-    if not np.isfinite(m3).all():  # unspecified results (GL 2.1 2.1.1); LAPACK's SVD may never return
-        inv = np.full((3, 3), np.nan)
+    GL_RESCALE_NORMAL is on and GL_NORMALIZE (which wins) is off.
+
+    :func:`normal_matrices` does the same IEEE operations on many at once."""
+    (a, b, c), (d, e, f), (g, h, i) = np.asarray(modelview, dtype=np.float64)[:3, :3].tolist()
+    # the cofactors: inverse-transpose = cofactors / determinant (a 3x3 is too small for LAPACK to pay)
+    cof = ((e * i - f * h, f * g - d * i, d * h - e * g),
+           (c * h - b * i, a * i - c * g, b * g - a * h),
+           (b * f - c * e, c * d - a * f, a * e - b * d))
+    det = a * cof[0][0] + b * cof[0][1] + c * cof[0][2]
+    if not all(math.isfinite(x) for x in (a, b, c, d, e, f, g, h, i)):
+        nm = np.full((3, 3), np.nan)  # unspecified results (GL 2.1 2.1.1)
+    elif det == 0.0:  # singular: GL 2.1 2.11.3 has no inverse; Mesa uses the identity
+        nm = np.eye(3)
     else:
-        try:
-            inv = np.linalg.inv(m3)
-        except np.linalg.LinAlgError:  # singular: GL 2.1 2.11.3 has no inverse; Mesa uses the identity
-            inv = np.eye(3)
-    nm = inv.T
+        nm = np.array(cof) / det
     if rescale and not normalize:
-        length = np.linalg.norm(inv[2, :])
+        # |third row of the inverse|
+        length = math.sqrt(nm[0, 2] * nm[0, 2] + nm[1, 2] * nm[1, 2] + nm[2, 2] * nm[2, 2])
         if length > 0:
             nm = nm / length
     return nm
 
 
+def normal_matrices(modelviews: np.ndarray, rescale: bool, normalize: bool) -> np.ndarray:
+    """:func:`normal_matrix` of each of ``modelviews`` (n, 4, 4): (n, 3, 3), the same values."""
+    m = np.asarray(modelviews, dtype=np.float64)[:, :3, :3]
+    a, b, c, d, e, f, g, h, i = (m[:, r, k] for r in range(3) for k in range(3))
+    cof = np.stack([e * i - f * h, f * g - d * i, d * h - e * g,
+                    c * h - b * i, a * i - c * g, b * g - a * h,
+                    b * f - c * e, c * d - a * f, a * e - b * d], axis=1).reshape(-1, 3, 3)
+    det = a * cof[:, 0, 0] + b * cof[:, 0, 1] + c * cof[:, 0, 2]
+    finite = np.isfinite(m).all(axis=(1, 2))
+    singular = (det == 0.0) & finite
+    nm = cof / np.where(singular, 1.0, det)[:, None, None]
+    nm[singular] = np.eye(3)  # as normal_matrix: Mesa's identity for a singular modelview
+    nm[~finite] = np.nan  # unspecified results (GL 2.1 2.1.1)
+    if rescale and not normalize:
+        length = np.sqrt(nm[:, 0, 2] * nm[:, 0, 2] + nm[:, 1, 2] * nm[:, 1, 2] + nm[:, 2, 2] * nm[:, 2, 2])
+        nm = np.where((length > 0)[:, None, None], nm / np.where(length > 0, length, 1.0)[:, None, None], nm)
+    return nm
+
+
 def _texels_rgba(data: np.ndarray, base_format: int) -> np.ndarray:
-    """(h, w, c) floats of a base format -> (h, w, 4) uint8 as the shader expects:
+    """(..., c) floats of a base format -> (..., 4) uint8 as the shader expects:
     ALPHA (0,0,0,A), LUMINANCE (L,L,L,1), LUMINANCE_ALPHA (L,L,L,A), INTENSITY (I,I,I,I)."""
     data = np.asarray(data, dtype=np.float32)
     if data.ndim == 2:
         data = data[:, :, None]
-    h, w, c = data.shape
-    out = np.ones((h, w, 4), dtype=np.float32)
+    out = np.ones(data.shape[:-1] + (4,), dtype=np.float32)
     if base_format == gl.GL_RGBA:
-        out[:] = data[:, :, :4]
+        out[:] = data[..., :4]
     elif base_format == gl.GL_RGB:
-        out[:, :, :3] = data[:, :, :3]
+        out[..., :3] = data[..., :3]
     elif base_format == gl.GL_ALPHA:
-        out[:, :, :3] = 0.0
-        out[:, :, 3] = data[:, :, 0]
+        out[..., :3] = 0.0
+        out[..., 3] = data[..., 0]
     elif base_format == gl.GL_LUMINANCE:
-        out[:, :, :3] = data[:, :, :1]
+        out[..., :3] = data[..., :1]
     elif base_format == gl.GL_LUMINANCE_ALPHA:
-        out[:, :, :3] = data[:, :, :1]
-        out[:, :, 3] = data[:, :, 1]
+        out[..., :3] = data[..., :1]
+        out[..., 3] = data[..., 1]
     elif base_format == gl.GL_INTENSITY:
-        out[:] = data[:, :, :1]
+        out[:] = data[..., :1]
     else:
         raise ValueError(f"unknown texture base format 0x{base_format:04X}")
     return np.clip(np.rint(out * 255.0), 0, 255).astype(np.uint8)
@@ -310,6 +315,21 @@ def _border_rgba(color, base_format: int) -> tuple[float, float, float, float]:
     }[base_format]
 
 
+def set_geometry_uniforms(uniforms: dict, state: RenderState, filled: bool) -> None:
+    """The clip planes and the polygon stipple (on for ``filled`` polygons only)."""
+    if "u_clip_planes" in uniforms:
+        uniforms["u_clip_planes"].write(np.asarray(state.clip_planes, dtype=np.float32).tobytes())
+    if "u_polygon_stipple" in uniforms:
+        uniforms["u_polygon_stipple"].write(np.asarray(state.polygon_stipple, dtype=np.uint32).tobytes())
+    if "u_stipple_on" in uniforms:
+        uniforms["u_stipple_on"].value = bool(filled)
+
+
+def _gl_matrices(ms: np.ndarray) -> np.ndarray:
+    """Stacked float64 matrices as GL's column-major float32, one contiguous matrix each."""
+    return np.ascontiguousarray(ms.transpose(0, 2, 1), dtype=np.float32)
+
+
 def _mat_bytes(m: np.ndarray) -> bytes:
     """A column-vector-convention float64 matrix as GL's column-major float32."""
     return np.ascontiguousarray(np.asarray(m, dtype=np.float64).T, dtype=np.float32).tobytes()
@@ -321,22 +341,27 @@ def _mat_bytes(m: np.ndarray) -> bytes:
 class _Program:
     """A compiled variant and the uniforms it kept."""
 
-    def __init__(self, ctx: moderngl.Context, defines: dict[str, Any]) -> None:
+    def __init__(self, ctx: moderngl.Context, defines: dict[str, Any], varyings: list[str] | None = None) -> None:
         self.defines = defines
-        self.program = ctx.program(
-            vertex_shader=build_source(PROGRAM_SOURCE, "VERTEX_SHADER", defines),
-            fragment_shader=build_source(PROGRAM_SOURCE, "FRAGMENT_SHADER", defines),
-        )
+        if varyings is None:
+            self.program = ctx.program(
+                vertex_shader=build_source(PROGRAM_SOURCE, "VERTEX_SHADER", defines),
+                fragment_shader=build_source(PROGRAM_SOURCE, "FRAGMENT_SHADER", defines),
+            )
+        else:  # the vertex stage alone, its outputs captured by transform feedback
+            self.program = ctx.program(
+                vertex_shader=build_source(PROGRAM_SOURCE, "VERTEX_SHADER", defines), varyings=varyings)
         block = self.program.get(BLOCK_NAME, None)
         if block is not None:
             block.binding = BLOCK_BINDING
         self.block_size = block.size if block is not None else 0
         self.uniforms = {
             name: self.program[name]
-            for name in ("u_mvp", "u_modelview", "u_normal_matrix", "u_texture_matrix", "u_point_size", "u_viewport")
+            for name in ("u_mvp", "u_modelview", "u_normal_matrix", "u_texture_matrix", "u_point_size", "u_viewport",
+                         "u_clip_planes", "u_polygon_stipple", "u_stipple_on", *gpu_units.matrix_uniforms())
             if self.program.get(name, None) is not None
         }
-        for name, unit in (("u_texture", TEXTURE_UNIT), ("u_bump", BUMP_UNIT)):
+        for name, unit in (*gpu_units.sampler_names(), ("u_bump", BUMP_UNIT)):
             uniform = self.program.get(name, None)
             if uniform is not None:
                 uniform.value = unit
@@ -367,18 +392,22 @@ class GpuBackend:
     Args:
         ctx: a ModernGL context (GL 3.3 core or newer).
         width, height: framebuffer size in pixels.
-        framebuffer: render here (e.g. a window's ``ctx.screen``); None creates an
-            offscreen RGBA8 colour + 24-bit depth framebuffer owned by the backend.
+        framebuffer: render here (e.g. a window's ``ctx.screen``, one colour buffer);
+            None creates an offscreen framebuffer owned by the backend with the buffers
+            ``config`` names (see :mod:`glfixed.backends.gpu_framebuffer`).
         owns_context: release ``ctx`` itself in :meth:`release` (a headless
             context made for this backend; a window's context belongs to the window).
+        config: the buffers of the framebuffer (default: RGBA8, 24-bit depth, 8-bit stencil).
     """
 
     name = "gpu"
 
     def __init__(self, ctx: moderngl.Context, width: int, height: int,
-                 framebuffer: moderngl.Framebuffer | None = None, owns_context: bool = False) -> None:
+                 framebuffer: moderngl.Framebuffer | None = None, owns_context: bool = False,
+                 config: FramebufferConfig | None = None) -> None:
         self.ctx = ctx
         self.owns_context = owns_context
+        self.config = config if config is not None else FramebufferConfig()
         self._setup(width, height, framebuffer)
 
     @_in_context
@@ -386,48 +415,60 @@ class GpuBackend:
         self.width = int(width)
         self.height = int(height)
         self._own_fbo = framebuffer is None
-        self._fbo_parts: list[Any] = []
-        self.fbo = framebuffer if framebuffer is not None else self._make_fbo()
+        self._external = framebuffer
+        self.fbo = self._make_fbo()
         self._programs: dict[tuple, _Program] = {}
         self._key_state: tuple[RenderState, _Program] | None = None  # last lookup
-        self._ubo = self.ctx.buffer(reserve=BLOCK_SIZE)
-        self._block_state: RenderState | None = None
+        # FixedState blocks by content, each in a buffer of its own: llvmpipe waits for
+        # every queued draw before it lets a bound uniform buffer be rewritten, so a
+        # changed state binds another buffer instead (and a recurring one is never
+        # uploaded again)
+        self._blocks: OrderedDict[bytes, moderngl.Buffer] = OrderedDict()
+        self.block_cache_size = 256
+        self._block_state: tuple[RenderState, moderngl.Buffer] | None = None  # last lookup
+        self._derived_blocks: dict[tuple, tuple] = {}  # (base, materials, lights) -> block bytes
+        self._bound_block: moderngl.Buffer | None = None
+        # uncached vertex data streams through one buffer pair, orphaned before each write
+        self._stream: tuple[moderngl.Buffer, moderngl.Buffer, dict] | None = None
         self._raster_state: RenderState | None = None
         self._textures: dict[int, tuple[int, moderngl.Texture]] = {}
         self._samplers: dict[tuple, moderngl.Sampler] = {}
+        self._raw_textures: gpu_units.TextureGL | None = None
+        self._non_seamless = False  # GL_TEXTURE_CUBE_MAP_SEAMLESS turned off
         self._meshes: OrderedDict[object, tuple[moderngl.Buffer, moderngl.Buffer, dict]] = OrderedDict()
         self.mesh_cache_size = 64
+        self._primitive_stage = PrimitiveStage(self.ctx, self._stage_program, self._bind_program)
+        self._clip_distances: int | None = None  # GL_CLIP_DISTANCEi enabled (None: unknown)
+        self._accum: AccumBuffer | None = None  # made on first use
         #: counters for tests and profiling
-        self.stats = {"programs_built": 0, "block_writes": 0, "texture_uploads": 0, "draws": 0}
+        self.stats = {"programs_built": 0, "block_writes": 0, "texture_uploads": 0, "draws": 0, "draw_calls": 0,
+                      "runs": 0}
+        self._pixels = PixelRects(self)
+        self._pixel_programs: dict[tuple[RenderState, int], _Program] = {}
 
     # -- framebuffer ---------------------------------------------------------
 
     def _make_fbo(self) -> moderngl.Framebuffer:
-        color = self.ctx.renderbuffer((self.width, self.height), components=4, dtype="f1")
-        depth = self.ctx.depth_renderbuffer((self.width, self.height))
-        self._fbo_parts = [color, depth]
-        return self.ctx.framebuffer(color_attachments=[color], depth_attachment=depth)
+        self._framebuffer = GpuFramebuffer(self.ctx, self.config, self.width, self.height, self._external)
+        return self._framebuffer.fbo
 
     def _release_fbo(self) -> None:
-        if self._own_fbo:
-            self.fbo.release()
-            for part in self._fbo_parts:
-                part.release()
-            self._fbo_parts = []
+        self._framebuffer.release()
 
     @_in_context
     def resize(self, width: int, height: int) -> None:
         """Reallocate the framebuffer (contents become undefined)."""
         self.width, self.height = int(width), int(height)
-        if self._own_fbo:
-            self._release_fbo()
-            self.fbo = self._make_fbo()
+        self._release_fbo()
+        self.fbo = self._make_fbo()
+        self._release_accum()
         self._raster_state = None
 
     # -- programs and state --------------------------------------------------
 
     def program_for(self, state: RenderState) -> _Program:
         """The cached program variant for ``state`` (compiled on first use)."""
+        state = state.base or state  # materials and light colours change no #define
         if self._key_state is not None and self._key_state[0] == state:
             return self._key_state[1]
         key = program_key(state)
@@ -442,14 +483,65 @@ class GpuBackend:
         self._key_state = (state, prog)
         return prog
 
-    def _upload_block(self, state: RenderState) -> None:
-        if self._block_state is not None and self._block_state == state:
-            return
-        self._ubo.write(pack_state(state))
-        self._block_state = state
-        self.stats["block_writes"] += 1
+    def pixel_program(self, state: RenderState, kind_code: int) -> _Program:
+        """The program that draws pixel rectangles of one kind (``PIXEL_RECT``) with ``state``."""
+        cached = self._pixel_programs.get((state, kind_code))
+        if cached is not None:
+            return cached
+        key = (*program_key(state), ("PIXEL_RECT", kind_code))
+        prog = self._programs.get(key)
+        if prog is None:
+            prog = self._programs[key] = _Program(self.ctx, dict(key))
+            self.stats["programs_built"] += 1
+        if len(self._pixel_programs) > 64:
+            self._pixel_programs.clear()
+        self._pixel_programs[(state, kind_code)] = prog
+        return prog
+
+    def _block_data(self, state: RenderState) -> bytes:
+        """pack_state(state); for a derived snapshot (RenderState.with_values), kept by its
+        base, materials and lights (they determine it), so a recurring one is not packed again."""
+        base = state.base
+        if base is None:
+            return pack_state(state)
+        front, back, lights = state.front_material, state.back_material, state.lights
+        key = (id(base), id(front), id(back), id(lights))
+        entry = self._derived_blocks.get(key)
+        if entry is not None and entry[0] is base and entry[1] is front and entry[2] is back and entry[3] is lights:
+            return entry[4]
+        data = pack_state(state)
+        if len(self._derived_blocks) > 1024:
+            self._derived_blocks.clear()
+        self._derived_blocks[key] = (base, front, back, lights, data)  # the objects keep their ids
+        return data
+
+    def _bind_block(self, state: RenderState) -> None:
+        """Bind the FixedState block of ``state``, uploading it if its content is new."""
+        if self._block_state is not None and self._block_state[0] == state:
+            buffer = self._block_state[1]
+        else:
+            data = self._block_data(state)
+            buffer = self._blocks.get(data)
+            if buffer is None:
+                if len(self._blocks) < self.block_cache_size:
+                    buffer = self.ctx.buffer(data)
+                else:  # recycle the least recently used block: fresh storage, then the data
+                    _, buffer = self._blocks.popitem(last=False)
+                    buffer.orphan(len(data))
+                    buffer.write(data)
+                    if buffer is self._bound_block:
+                        self._bound_block = None
+                self._blocks[data] = buffer
+                self.stats["block_writes"] += 1
+            else:
+                self._blocks.move_to_end(data)
+            self._block_state = (state, buffer)
+        if buffer is not self._bound_block:
+            buffer.bind_to_uniform_block(BLOCK_BINDING)
+            self._bound_block = buffer
 
     def _apply_raster(self, state: RenderState) -> None:
+        state = state.base or state  # materials and light colours are no raster state
         if self._raster_state is not None and self._raster_state == state:
             return
         ctx = self.ctx
@@ -472,7 +564,17 @@ class GpuBackend:
         self.fbo.viewport = tuple(int(v) for v in state.viewport)
         ctx.point_size = point_width(state.point_size)
         ctx.line_width = float(state.line_width)
+        self._framebuffer.apply(state)
+        self._apply_clip_and_offset(state)
         self._raster_state = state
+
+    def _apply_clip_and_offset(self, state: RenderState) -> None:
+        """GL_CLIP_DISTANCEi for the enabled user clip planes, and polygon offset for
+        filled polygons (the primitive pipeline offsets the others itself)."""
+        ctx = self.ctx
+        self._set_clip_distances(len(state.clip_planes))
+        offset = state.polygon_offset_fill and not state.unfilled
+        ctx.polygon_offset = (state.polygon_offset_factor, state.polygon_offset_units) if offset else (0.0, 0.0)
 
     # -- textures ------------------------------------------------------------
 
@@ -483,30 +585,33 @@ class GpuBackend:
         if cached is not None:
             cached[1].release()
         levels = [_texels_rgba(level.data, tex.base_format) for level in tex.levels]
-        h, w = levels[0].shape[:2]
-        texture = self.ctx.texture((w, h), 4, levels[0].tobytes(), alignment=1)
-        if len(levels) > 1:
-            texture.build_mipmaps(0, len(levels) - 1)
-            for i, level in enumerate(levels[1:], start=1):
-                texture.write(level.tobytes(), level=i, alignment=1)
+        texture = gpu_units.make_texture(self.ctx, tex, levels, self._texture_gl)
         self._textures[tex.name] = (tex.version, texture)
         self.stats["texture_uploads"] += 1
         return texture
 
+    def _texture_gl(self) -> gpu_units.TextureGL:
+        if self._raw_textures is None:
+            self._raw_textures = gpu_units.TextureGL(self.ctx)
+        return self._raw_textures
+
     def _sampler(self, tex: TextureState) -> moderngl.Sampler:
-        (_, ws), (_, wt) = _tex_wraps(tex)
+        wraps = tuple(plan for _, plan in gpu_units.tex_wraps(tex))
         border = _border_rgba(tex.border_color, tex.base_format)
-        key = (ws, wt, tex.min_filter, tex.mag_filter, border if "border" in (ws, wt) else None)
+        key = (wraps, tex.min_filter, tex.mag_filter, border if "border" in wraps else None, tex.min_lod, tex.max_lod,
+               tex.lod_bias)
         sampler = self._samplers.get(key)
         if sampler is None:
             sampler = self.ctx.sampler()
             sampler.filter = (tex.min_filter, tex.mag_filter)
-            if "border" in (ws, wt):
+            if "border" in wraps:
                 sampler.border_color = border  # moderngl sets every axis to CLAMP_TO_BORDER
-            if ws != "border":
-                sampler.repeat_x = ws == "repeat"
-            if wt != "border":
-                sampler.repeat_y = wt == "repeat"
+            for axis, plan in zip(("repeat_x", "repeat_y", "repeat_z"), wraps):
+                if plan != "border":
+                    setattr(sampler, axis, plan == "repeat")
+            sampler.min_lod, sampler.max_lod = tex.min_lod, tex.max_lod
+            if tex.lod_bias != 0.0:
+                self._texture_gl().lod_bias(sampler, tex.lod_bias)
             self._samplers[key] = sampler
         return sampler
 
@@ -514,22 +619,59 @@ class GpuBackend:
         self._texture(tex).use(unit)
         self._sampler(tex).use(unit)
 
+    def _bind_units(self, state: RenderState) -> None:
+        """Every texture unit's texture and sampler (all uploads first: an upload binds)."""
+        units = [(u, unit.texture) for u, unit in enumerate(state.units) if unit.texture is not None]
+        if any(tex.target == gl.GL_TEXTURE_CUBE_MAP for _, tex in units) and not self._non_seamless:
+            self._texture_gl().non_seamless()
+            self._non_seamless = True
+        for _, tex in units:
+            self._texture(tex)
+        for u, tex in units:
+            self._bind_texture(tex, u)
+
     # -- vertex data ---------------------------------------------------------
 
-    def _buffers(self, draw: Draw) -> tuple[moderngl.Buffer, moderngl.Buffer, dict]:
+    @staticmethod
+    def _interleaved(draw: Draw) -> tuple[np.ndarray, np.ndarray, tuple]:
+        """The draw's vertices in ``_VERTEX_FORMAT`` order (then texture units 1.. and the
+        GL 1.4 attributes), its indices as uint32, and that layout (format, attribute names)."""
         n = len(draw.position)
-        data = np.empty((n, 15), dtype=np.float32)
+        names, extras = gpu_units.vertex_layout(draw)  # texture units 1.., GL 1.4 attributes
+        width = 15 + sum(a.shape[1] for a in extras)
+        data = np.empty((n, width), dtype=np.float32)
         data[:, 0:4] = draw.position
         data[:, 4:7] = draw.normal
         data[:, 7:11] = draw.color
         data[:, 11:15] = draw.texcoord
-        vbo = self.ctx.buffer(data.tobytes())
-        ibo = self.ctx.buffer(np.ascontiguousarray(draw.indices, dtype=np.uint32).tobytes())
-        return vbo, ibo, {}
+        column = 15
+        for a in extras:
+            data[:, column : column + a.shape[1]] = a
+            column += a.shape[1]
+        layout = (" ".join([_VERTEX_FORMAT, *(f"{a.shape[1]}f" for a in extras)]), (*_VERTEX_ATTRIBUTES, *names))
+        return data, np.ascontiguousarray(draw.indices, dtype=np.uint32), layout
+
+    def _buffers(self, draw: Draw) -> tuple[moderngl.Buffer, moderngl.Buffer, dict]:
+        data, indices, layout = self._interleaved(draw)
+        return self.ctx.buffer(data), self.ctx.buffer(indices), {"layout": layout}
+
+    def _streamed(self, draw: Draw) -> tuple[moderngl.Buffer, moderngl.Buffer, dict]:
+        """Uncached vertex data, written into the stream buffers: orphaning them first
+        gives the write fresh storage, so it never waits for a draw still queued."""
+        data, indices, layout = self._interleaved(draw)
+        if self._stream is None:
+            self._stream = (self.ctx.buffer(reserve=max(data.nbytes, 1 << 16)),
+                            self.ctx.buffer(reserve=max(indices.nbytes, 1 << 14)), {})
+        vbo, ibo, vaos = self._stream
+        for buffer, array in ((vbo, data), (ibo, indices)):
+            buffer.orphan(max(buffer.size, array.nbytes))
+            buffer.write(array)
+        vaos["layout"] = layout
+        return self._stream
 
     def _mesh(self, draw: Draw) -> tuple[moderngl.Buffer, moderngl.Buffer, dict]:
         if draw.cache_key is None:
-            return self._buffers(draw)
+            return self._streamed(draw)
         mesh = self._meshes.get(draw.cache_key)
         if mesh is not None:
             self._meshes.move_to_end(draw.cache_key)
@@ -544,53 +686,59 @@ class GpuBackend:
     @staticmethod
     def _release_mesh(mesh: tuple[moderngl.Buffer, moderngl.Buffer, dict]) -> None:
         vbo, ibo, vaos = mesh
-        for vao in vaos.values():
-            vao.release()
+        for key, vao in vaos.items():
+            if key != "layout":
+                vao.release()
         vbo.release()
         ibo.release()
 
     def _vao(self, mesh, prog: _Program) -> moderngl.VertexArray:
         vbo, ibo, vaos = mesh
-        vao = vaos.get(id(prog))
+        layout = vaos.get("layout", (_VERTEX_FORMAT, _VERTEX_ATTRIBUTES))
+        key = (id(prog), layout)
+        vao = vaos.get(key)
         if vao is None:
+            vertex_format, attributes = layout
             vao = self.ctx.vertex_array(
-                prog.program, [(vbo, _VERTEX_FORMAT, *_VERTEX_ATTRIBUTES)],
+                prog.program, [(vbo, vertex_format, *attributes)],
                 index_buffer=ibo, index_element_size=4, skip_errors=True)
-            vaos[id(prog)] = vao
+            vaos[key] = vao
         return vao
 
     # -- commands ------------------------------------------------------------
 
     def _clear(self, c: Clear) -> None:
-        if c.color is None and c.depth is None:
-            return
-        fbo = self.fbo
-        saved_depth_mask = fbo.depth_mask
-        saved_viewport = fbo.viewport
-        fbo.viewport = (0, 0, self.width, self.height)
-        fbo.depth_mask = c.depth is not None
-        color = tuple(min(max(float(x), 0.0), 1.0) for x in (c.color or (0, 0, 0, 0)))
-        depth = min(max(float(c.depth), 0.0), 1.0) if c.depth is not None else 1.0
-        if c.color is None:
-            saved_color_mask = fbo.color_mask
-            fbo.color_mask = (False, False, False, False)
-            fbo.clear(*color, depth=depth)
-            fbo.color_mask = saved_color_mask
-            fbo.use()  # moderngl 5 sends a restored colour mask to GL only on use()
-        else:
-            fbo.clear(*color, depth=depth)
-        fbo.depth_mask = saved_depth_mask
-        fbo.viewport = saved_viewport
+        self._framebuffer.clear(c)
+        self._raster_state = None  # the clear set masks and the scissor of its own
 
     def _draw(self, draw: Draw) -> None:
         if len(draw.indices) == 0:
             return
+        if needs_primitive_stage(draw):
+            self._draw_through_stage(draw)
+            return
         state = draw.state
         prog = self.program_for(state)
         self._apply_raster(state)
+        self._bind_program(prog, draw, draw.vertices_per_primitive)
+        self._vao(self._mesh(draw), prog).render(_MODES[draw.vertices_per_primitive], vertices=len(draw.indices))
+        self.stats["draws"] += 1
+        self.stats["draw_calls"] += 1
+
+    def _set_clip_distances(self, count: int) -> None:
+        """Enable GL_CLIP_DISTANCE0 .. count - 1, disable the others (changes only)."""
+        for i in range(MAX_CLIP_DISTANCES):
+            on = i < count
+            if self._clip_distances is None or on != (i < self._clip_distances):
+                (self.ctx.enable_direct if on else self.ctx.disable_direct)(GL_CLIP_DISTANCE0 + i)
+        self._clip_distances = count
+
+    def _bind_program(self, prog: _Program, draw: Draw, kind: int) -> None:
+        """The uniform block, matrices, point and geometry uniforms and textures of ``draw``
+        for ``prog`` drawing primitives of ``kind``."""
+        state = draw.state
         if prog.block_size:
-            self._upload_block(state)
-            self._ubo.bind_to_uniform_block(BLOCK_BINDING)
+            self._bind_block(state)
         u = prog.uniforms
         mv = np.asarray(draw.modelview, dtype=np.float64)
         if "u_mvp" in u:
@@ -599,27 +747,91 @@ class GpuBackend:
             u["u_modelview"].write(_mat_bytes(mv))
         if "u_normal_matrix" in u:
             u["u_normal_matrix"].write(_mat_bytes(normal_matrix(mv, state.rescale_normal, state.normalize)))
+        self._set_shared(prog, draw, kind)
+
+    def _set_shared(self, prog: _Program, draw: Draw, kind: int) -> None:
+        """What the draws of a run share: the texture matrix, point size, viewport, the
+        geometry uniforms and textures, for primitives of ``kind``."""
+        u = prog.uniforms
+        state = draw.state
         if "u_texture_matrix" in u:
             u["u_texture_matrix"].write(_mat_bytes(draw.texture_matrix))
+        for k, matrix in enumerate(draw.texture_matrices, start=1):
+            if f"u_texture_matrix{k}" in u:
+                u[f"u_texture_matrix{k}"].write(_mat_bytes(matrix))
         if "u_point_size" in u:
-            points = draw.vertices_per_primitive == POINTS
-            u["u_point_size"].value = point_width(state.point_size) if points else 0.0
+            u["u_point_size"].value = point_width(state.point_size) if kind == POINTS else 0.0
             u["u_viewport"].value = tuple(float(v) for v in state.viewport)
+        set_geometry_uniforms(u, state, kind == TRIANGLES)
         if prog.defines.get("TEXTURE"):
-            self._bind_texture(state.texture, TEXTURE_UNIT)
+            self._bind_units(state)
         if prog.defines.get("BUMP"):
             self._bind_texture(state.bump_map, BUMP_UNIT)
-        mesh = self._mesh(draw)
-        try:
-            self._vao(mesh, prog).render(_MODES[draw.vertices_per_primitive], vertices=len(draw.indices))
-        finally:
-            if draw.cache_key is None:
-                self._release_mesh(mesh)
-        self.stats["draws"] += 1
+
+    def _stage_program(self, defines: dict[str, Any], varyings: list[str] | None) -> _Program:
+        """A program of the primitive stage (capture or pass-through); it keeps them."""
+        prog = _Program(self.ctx, defines, varyings)
+        self.stats["programs_built"] += 1
+        return prog
+
+    def _draw_through_stage(self, draw: Draw) -> None:
+        """A draw with polygons drawn as lines or points, or stippled lines: the vertex stage
+        is captured and its primitives assembled on the CPU (:mod:`gpu_primitives`).  The
+        pipeline culled, clipped and offset them already: the context does none of it."""
+        self._apply_raster(draw.state)
+        self.ctx.disable(moderngl.CULL_FACE)
+        self.ctx.polygon_offset = (0.0, 0.0)
+        self._set_clip_distances(0)
+        self._raster_state = None
+        mesh = self._mesh(draw)  # a cached mesh, or the stream buffers: none to release
+        vertex_format, attributes = mesh[2].get("layout", (_VERTEX_FORMAT, _VERTEX_ATTRIBUTES))
+        self._primitive_stage.draw(draw, program_defines(draw.state), (mesh[0], vertex_format, *attributes))
+
+    def _draw_run(self, batch: list[Draw]) -> None:
+        """A run of draws (see :mod:`~glfixed.backends.runs`), one after the other: the
+        program, raster state and textures set once, the matrices computed for the whole
+        run; per draw only its block (found by base, materials and lights), matrices and mesh."""
+        first = batch[0]
+        if needs_primitive_stage(first):  # the stage draws one by one (its state is the run's)
+            for draw in batch:
+                self._draw(draw)
+            return
+        state = first.state
+        prog = self.program_for(state)
+        self._apply_raster(state)
+        u = prog.uniforms
+        modelviews = np.array([d.modelview for d in batch], dtype=np.float64)
+        projection = np.asarray(first.projection, dtype=np.float64)
+        matrices = []  # (uniform, one GL column-major float32 matrix per draw)
+        if "u_mvp" in u:
+            matrices.append((u["u_mvp"], _gl_matrices(projection @ modelviews)))
+        if "u_modelview" in u:
+            matrices.append((u["u_modelview"], _gl_matrices(modelviews)))
+        if "u_normal_matrix" in u:
+            matrices.append((u["u_normal_matrix"],
+                             _gl_matrices(normal_matrices(modelviews, state.rescale_normal, state.normalize))))
+        self._set_shared(prog, first, first.vertices_per_primitive)
+        mode = _MODES[first.vertices_per_primitive]
+        state, mesh_key, vao, drawn = None, None, None, 0
+        for i, draw in enumerate(batch):
+            if len(draw.indices) == 0:
+                continue
+            if prog.block_size and draw.state is not state:
+                state = draw.state
+                self._bind_block(state)
+            for uniform, values in matrices:
+                uniform.write(values[i])
+            if draw.cache_key is None or draw.cache_key != mesh_key:  # the same mesh again: its VAO
+                mesh_key, vao = draw.cache_key, self._vao(self._mesh(draw), prog)
+            vao.render(mode, vertices=len(draw.indices))
+            drawn += 1
+        self.stats["draws"] += drawn
+        self.stats["draw_calls"] += drawn
+        self.stats["runs"] += 1
 
     @_in_context
     def execute(self, frame: Frame) -> None:
-        """Run the frame's Clear and Draw commands, in order."""
+        """Run the frame's Clear, Draw, PixelRect and CopyPixels commands, in order."""
         if self._own_fbo and (frame.width, frame.height) != (self.width, self.height):
             self.resize(frame.width, frame.height)
         for name in frame.deleted_textures:
@@ -628,11 +840,37 @@ class GpuBackend:
                 cached[1].release()
         self.fbo.use()
         self._raster_state = None  # someone else may have used the context
-        for command in frame.commands:
+        self._clip_distances = None
+        self._bound_block = None
+        for command in runs.batches(frame.commands):
             if isinstance(command, Clear):
                 self._clear(command)
+                if command.accum is not None:
+                    self._accum_buffer().clear(command.accum, command.scissor)
+            elif isinstance(command, list):
+                self._draw_run(command)
+            elif isinstance(command, Accum):
+                self._accum_buffer().run(command, self._framebuffer)
+                self._raster_state = self._bound_block = None
+            elif isinstance(command, SwapBuffers):
+                self._framebuffer.swap()
+                self._raster_state = None
+            elif isinstance(command, PixelRect):
+                self._pixels.draw(command)
+            elif isinstance(command, CopyPixels):
+                self._pixels.copy(command)
             else:
                 self._draw(command)
+
+    def _accum_buffer(self) -> AccumBuffer:
+        if self._accum is None:
+            self._accum = AccumBuffer(self.ctx, self.width, self.height)
+        return self._accum
+
+    def _release_accum(self) -> None:
+        if self._accum is not None:
+            self._accum.release()
+            self._accum = None
 
     @_in_context
     def finish(self) -> None:
@@ -642,17 +880,32 @@ class GpuBackend:
     # -- reading -------------------------------------------------------------
 
     @_in_context
-    def read_color(self) -> np.ndarray:
-        """The colour buffer as (height, width, 4) uint8, row 0 at the bottom."""
-        data = self.fbo.read(viewport=(0, 0, self.width, self.height), components=4, alignment=1)
-        return np.frombuffer(data, dtype=np.uint8).reshape(self.height, self.width, 4).copy()
+    def read_color(self, buffer: int | None = None, *, region: tuple[int, int, int, int] | None = None) -> np.ndarray:
+        """A colour buffer (FRONT or BACK; None: the default one) as (height, width, 4)
+        uint8, row 0 at the bottom, a multisampled one resolved; or only the rectangle
+        ``region`` = (x, y, width, height), read straight into the result."""
+        return self._framebuffer.read_color(buffer, region)
+
+    @_in_context
+    def read_color_bytes(self, region: tuple[int, int, int, int], buffer: int | None = None) -> bytes:
+        """The rectangle ``region`` of a colour buffer as RGBA bytes, bottom row first."""
+        return self._framebuffer.read_color(buffer, region).tobytes()
 
     @_in_context
     def read_depth(self) -> np.ndarray:
         """The depth buffer as (height, width) float32 in [0, 1], row 0 at the bottom."""
-        data = self.fbo.read(viewport=(0, 0, self.width, self.height), components=1,
-                             attachment=-1, alignment=1, dtype="f4")
-        return np.frombuffer(data, dtype=np.float32).reshape(self.height, self.width).copy()
+        return self._framebuffer.read_depth()
+
+    @_in_context
+    def read_stencil(self) -> np.ndarray:
+        """The stencil buffer as (height, width) uint8, row 0 at the bottom."""
+        return self._framebuffer.read_stencil()
+
+    @_in_context
+    def displayed_framebuffer(self) -> moderngl.Framebuffer:
+        """What a window shows (the front buffer, resolved) as a single-sample moderngl
+        framebuffer to blit from (see :meth:`glfixed.contexts.window.Window.present`)."""
+        return self._framebuffer.displayed()
 
     def info(self) -> dict[str, str]:
         """GL_VENDOR, GL_RENDERER and GL_VERSION of the context."""
@@ -668,6 +921,8 @@ class GpuBackend:
         for prog in self._programs.values():
             prog.release()
         self._programs.clear()
+        self._pixel_programs.clear()
+        self._primitive_stage.release()
         self._key_state = None
         for _, texture in self._textures.values():
             texture.release()
@@ -675,7 +930,15 @@ class GpuBackend:
         for sampler in self._samplers.values():
             sampler.release()
         self._samplers.clear()
-        self._ubo.release()
+        self._pixels.release()
+        self._release_accum()
+        for buffer in self._blocks.values():
+            buffer.release()
+        self._blocks.clear()
+        self._block_state = self._bound_block = None
+        if self._stream is not None:
+            self._release_mesh(self._stream)
+            self._stream = None
         self._release_fbo()
         if self.owns_context:
             give_back(self.ctx)

@@ -58,11 +58,20 @@ NOT_COMPILED = frozenset({
     "glIsTexture", "glIsEnabled", "glGetString", "glEnableClientState", "glDisableClientState",
     "glVertexPointer", "glNormalPointer", "glColorPointer", "glTexCoordPointer", "glVertexPointerf",
     "glNormalPointerf", "glColorPointerf", "glTexCoordPointerf", "glDrawArrays", "glDrawElements",
+    "glPushClientAttrib", "glPopClientAttrib", "glInterleavedArrays", "glAreTexturesResident",
+    "glDrawRangeElements", "glArrayElement",
+    "glEdgeFlagPointer", "glEdgeFlagPointerb",
+    # records itself: a list keeps the pattern as client memory held it at compile time
+    "glPolygonStipple",
+    "glRenderMode", "glSelectBuffer", "glFeedbackBuffer",
+    "glClientActiveTexture", "glClientActiveTextureARB",
 })
 
 
 def _compiled(name: str) -> bool:
-    return name not in NOT_COMPILED and not name.startswith(("glGet", "gluNew", "gluDelete"))
+    # every glXPointer* form and every glReadPixels* form is client state or a read
+    return (name not in NOT_COMPILED and not name.startswith(("glGet", "gluNew", "gluDelete", "glReadPixels"))
+            and "Pointer" not in name and not name.startswith("glDrawElements"))
 
 
 def _command(fn: F, forbidden_in_begin_end: bool) -> F:
@@ -73,15 +82,19 @@ def _command(fn: F, forbidden_in_begin_end: bool) -> F:
     GL_COMPILE_AND_EXECUTE, not run now) unless GL runs it at once.
     """
     compiled = _compiled(fn.__name__)
+    name = fn.__name__
 
     @functools.wraps(fn)
     def command(*args, **kwargs):
-        t = tracker()
+        context = _local.context
+        if context is None:
+            raise NoCurrentContextError()
+        t = context.tracker
         if compiled and t.lists.compiling is not None and t.lists.intercept(command, args, kwargs):
             return None
         try:
-            if forbidden_in_begin_end:
-                t.check_outside_begin_end(fn.__name__)
+            if forbidden_in_begin_end and t.vertices.mode is not None:
+                t.check_outside_begin_end(name)  # records GL_INVALID_OPERATION
             return fn(*args, **kwargs)
         except GLError as error:
             t.record_error(error)

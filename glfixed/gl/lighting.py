@@ -47,13 +47,19 @@ def glGetLightfv(light: int, pname: int) -> np.ndarray:
     return np.array(tracker().lighting.get_light(light, pname), dtype=np.float32)
 
 
-def glGetLightiv(light: int, pname: int) -> np.ndarray | None:
-    """Colours map to the integer range; the rest round to the nearest integer (glGetLight reference page)."""
-    values = glGetLightfv(light, pname)
+def _to_ints(pname: int, values: np.ndarray | None) -> np.ndarray | None:
+    """glGet*iv of a light or material value: colours map to the integer range (GL 2.1 section
+    6.1.2), from the single-precision value and truncated as Mesa does; the rest round
+    (glfixed.gl.conversions)."""
     if values is None:
         return None
     ints = mapped_to_int(values) if pname in _COLOR_PARAMS else rounded_to_int(values)
     return ints.astype(np.int32)
+
+
+def glGetLightiv(light: int, pname: int) -> np.ndarray | None:
+    """Colours map to the integer range; the rest round to the nearest integer (glGetLight reference page)."""
+    return _to_ints(int(pname), glGetLightfv(light, pname))
 
 
 @outside_begin_end
@@ -101,8 +107,13 @@ def glGetMaterialfv(face: int, pname: int) -> np.ndarray:
     return np.array(t.lighting.get_material(face, pname, t.tracked_material(), t.current_color), dtype=np.float32)
 
 
+def glGetMaterialiv(face: int, pname: int) -> np.ndarray | None:
+    """glGetMaterialfv as integers: colours mapped to the integer range, shininess rounded."""
+    return _to_ints(int(pname), glGetMaterialfv(face, pname))
+
+
 @outside_begin_end
 def glColorMaterial(face: int, mode: int) -> None:
     t = tracker()
-    t.lighting.set_color_material(face, mode)
+    t.lighting.set_color_material(face, mode, t.tracked_material(), t.current_color)
     t.lighting.apply_color(t.tracked_material(), t.current_color)

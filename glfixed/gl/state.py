@@ -101,14 +101,42 @@ def glPixelStoref(pname: int, param: float) -> None:
 
 @gl_command
 def glHint(target: int, mode: int) -> None:
-    """Recorded (glGet reads it back, GL_HINT_BIT saves it); hints do not change glfixed's output."""
-    tracker().set_hint(target, mode)
+    """Record a hint (GL_FOG_HINT, GL_PERSPECTIVE_CORRECTION_HINT, ... with GL_FASTEST,
+    GL_NICEST or GL_DONT_CARE); hints change neither glfixed's picture nor Mesa's."""
+    t = tracker()
+    t.check_outside_begin_end("glHint")
+    if target not in defaults.HINT_TARGETS or mode not in defaults.HINT_MODES:
+        raise GLError(GL_INVALID_ENUM, f"glHint({int(target):#x}, {int(mode):#x})")
+    t.set_raster(int(target), int(mode))
+
+
+@gl_command
+def glDepthRange(near: float, far: float) -> None:
+    """Map normalised device z to window z = near + (far - near) * (z + 1) / 2; both clamped to [0, 1]."""
+    clamp = lambda v: min(max(float(v), 0.0), 1.0)  # noqa: E731 - GLclampd
+    tracker().set_raster(GL_DEPTH_RANGE, (clamp(near), clamp(far)))
+
+
+glDepthRangef = glDepthRange
+
+
+@gl_command
+def glSampleCoverage(value: float, invert: bool) -> None:
+    """The multisample coverage value (clamped to [0, 1]) and inversion.  It acts on
+    multisample framebuffers only; glfixed's are single-sample (GL_SAMPLE_BUFFERS is 0),
+    so, as GL 2.1 section 4.1.3 says, it changes nothing there."""
+    t = tracker()
+    t.set_raster(GL_SAMPLE_COVERAGE_VALUE, min(max(float(value), 0.0), 1.0))
+    t.set_raster(GL_SAMPLE_COVERAGE_INVERT, bool(invert))
 
 
 @outside_begin_end
 def glPushAttrib(mask: int) -> None:
     """Save the attribute groups in ``mask`` (GL_LIGHTING_BIT, GL_ENABLE_BIT, ...)."""
     t = tracker()
+    if int(mask) & GL_LIGHTING_BIT:
+        # the tracked material properties hold the current colour (GL 2.1 section 2.14.3)
+        t.lighting.apply_color(t.tracked_material(), t.current_color)
     t.attributes.push(t, int(mask))
 
 
@@ -119,38 +147,45 @@ def glPopAttrib() -> None:
 
 
 # -- queries ------------------------------------------------------------------
+def _get(pname: int) -> tuple:
+    return tracker().get(pname)
+
+
 @outside_begin_end
 def glGetFloatv(pname: int):
     """A matrix comes back as a 4x4 array in GL's memory layout (row i = column i), like PyOpenGL."""
-    values = np.array(tracker().get(pname), dtype=np.float32)
+    values = np.array(_get(pname), dtype=np.float32)
     if values.size == 16:
         return values.reshape(4, 4)
-    return values if values.size > 1 else float(values[0])
+    return values if values.size != 1 else float(values[0])
 
 
 glGetDoublev = glGetFloatv
 
 
-_MAPPED_TO_INTEGERS = frozenset({GL_COLOR_CLEAR_VALUE, GL_CURRENT_COLOR, GL_LIGHT_MODEL_AMBIENT, GL_FOG_COLOR,
-                                 GL_ALPHA_TEST_REF, GL_CURRENT_NORMAL, GL_DEPTH_CLEAR_VALUE})
-
-
 @outside_begin_end
 def glGetIntegerv(pname: int):
-    values = np.array(tracker().get(pname), dtype=np.float64)
+    values = np.array(_get(pname), dtype=np.float64)
     if pname in _MAPPED_TO_INTEGERS:
-        # colours, normals and the depth clear value map to the full integer range (GL 2.1 section 6.1.2);
-        # the depth clear value is kept in double precision
+        # colours, normals and depths map to the full integer range (GL 2.1 section 6.1.2),
+        # truncated, from the value as Mesa keeps it: single precision but the clear depth
         ints = mapped_to_int(values, single_precision=pname != GL_DEPTH_CLEAR_VALUE)
     else:
-        ints = rounded_to_int(values)
-    return ints if ints.size > 1 else int(ints[0])
+        ints = rounded_to_int(values)  # nearest, halves away from zero, saturated
+    return ints if ints.size != 1 else int(ints[0])
+
+
+_MAPPED_TO_INTEGERS = frozenset({
+    GL_COLOR_CLEAR_VALUE, GL_CURRENT_COLOR, GL_LIGHT_MODEL_AMBIENT, GL_FOG_COLOR, GL_ALPHA_TEST_REF,
+    GL_CURRENT_NORMAL, GL_DEPTH_RANGE, GL_DEPTH_CLEAR_VALUE, GL_CURRENT_RASTER_COLOR,
+    GL_ACCUM_CLEAR_VALUE, GL_CURRENT_SECONDARY_COLOR, GL_CURRENT_RASTER_SECONDARY_COLOR,
+})
 
 
 @outside_begin_end
 def glGetBooleanv(pname: int):
-    values = np.array(tracker().get(pname), dtype=np.float64) != 0
-    return values if values.size > 1 else bool(values[0])
+    values = np.array(_get(pname), dtype=np.float64) != 0
+    return values if values.size != 1 else bool(values[0])
 
 
 def glGetError() -> int:

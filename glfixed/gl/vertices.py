@@ -9,8 +9,9 @@ from __future__ import annotations
 import numpy as np
 
 from glfixed.constants import *  # noqa: F403
-from glfixed.errors import GLError
+from glfixed.errors import GLError, NoCurrentContextError
 from glfixed.gl import _current
+from glfixed.gl import _current as _binding  # the hot path reads the current context itself
 from glfixed.gl._current import gl_command, outside_begin_end, tracker
 from glfixed.tracker.assembly import VERTICES_PER_PRIMITIVE
 from glfixed.tracker.textures import check_allocation
@@ -48,18 +49,6 @@ def _normal(x, y, z) -> None:
 
 def _normalv(v) -> None:
     _normal(*tuple(v))
-
-
-def _integer_normal(dtype):
-    """glNormal3i/3s: integer components map to [-1, 1], (2c + 1) / (2^b - 1) (GL 2.1 table 2.9)."""
-    def normal(x, y, z) -> None:
-        n = normalized_integers(np.array([x, y, z], dtype=np.int64).astype(dtype), dtype)
-        _vertices().normal = (float(n[0]), float(n[1]), float(n[2]))
-
-    def normalv(v) -> None:
-        normal(*tuple(v))
-
-    return normal, normalv
 
 
 def _color(r, g, b, a=1.0) -> None:
@@ -103,10 +92,9 @@ for _suffix in ("f", "d", "i", "s"):
     for _n in (2, 3, 4):
         _exports[f"glVertex{_n}{_suffix}"] = _named(_vertex, f"glVertex{_n}{_suffix}", "Emit a vertex (inside glBegin/glEnd).")
         _exports[f"glVertex{_n}{_suffix}v"] = _named(_vertexv, f"glVertex{_n}{_suffix}v", "Emit a vertex from a sequence.")
-    _set_normal, _set_normalv = _integer_normal({"i": np.int32, "s": np.int16}[_suffix]) if _suffix in "is" else (
-        _normal, _normalv)
-    _exports[f"glNormal3{_suffix}"] = _named(_set_normal, f"glNormal3{_suffix}", "Set the current normal.")
-    _exports[f"glNormal3{_suffix}v"] = _named(_set_normalv, f"glNormal3{_suffix}v", "Set the current normal from a sequence.")
+    if _suffix in ("f", "d"):  # integer normals map to [-1, 1]: glfixed.gl.integer_attributes
+        _exports[f"glNormal3{_suffix}"] = _named(_normal, f"glNormal3{_suffix}", "Set the current normal.")
+        _exports[f"glNormal3{_suffix}v"] = _named(_normalv, f"glNormal3{_suffix}v", "Set the current normal from a sequence.")
     for _n in (1, 2, 3, 4):
         _exports[f"glTexCoord{_n}{_suffix}"] = _named(_texcoord, f"glTexCoord{_n}{_suffix}", "Set the current texture coordinates.")
         _exports[f"glTexCoord{_n}{_suffix}v"] = _named(_texcoordv, f"glTexCoord{_n}{_suffix}v", "Set the current texture coordinates from a sequence.")
@@ -120,35 +108,68 @@ for _n in (3, 4):
 globals().update(_exports)
 
 
-# the forms textbook code calls most, written out to skip a wrapper call
+# The forms textbook code calls most, written out to skip a wrapper call and the
+# tracker() call.  glVertex's coordinates and glNormal's components are kept as
+# given: glEnd converts the whole primitive to float32 at once (numpy does what
+# float() would), and a query converts the current normal.
 def glVertex3f(x: float, y: float, z: float) -> None:
-    t = tracker()
+    context = _binding._current
+    if context is None:
+        raise NoCurrentContextError()
+    t = context.tracker
     if t.lists.compiling is None or not t.lists.intercept(glVertex3f, (x, y, z)):
-        t.vertices.vertex(float(x), float(y), float(z), 1.0)
+        t.vertices.vertex(x, y, z, 1.0)
 
 
 def glVertex2f(x: float, y: float) -> None:
-    t = tracker()
+    context = _binding._current
+    if context is None:
+        raise NoCurrentContextError()
+    t = context.tracker
     if t.lists.compiling is None or not t.lists.intercept(glVertex2f, (x, y)):
-        t.vertices.vertex(float(x), float(y), 0.0, 1.0)
+        t.vertices.vertex(x, y, 0.0, 1.0)
 
 
 def glNormal3f(x: float, y: float, z: float) -> None:
-    t = tracker()
+    context = _binding._current
+    if context is None:
+        raise NoCurrentContextError()
+    t = context.tracker
     if t.lists.compiling is None or not t.lists.intercept(glNormal3f, (x, y, z)):
-        t.vertices.normal = (float(x), float(y), float(z))
+        t.vertices.normal = (x, y, z)
 
 
 def glColor3f(r: float, g: float, b: float) -> None:
-    t = tracker()
+    context = _binding._current
+    if context is None:
+        raise NoCurrentContextError()
+    t = context.tracker
     if t.lists.compiling is None or not t.lists.intercept(glColor3f, (r, g, b)):
         t.vertices.color = (float(r), float(g), float(b), 1.0)
 
 
 def glTexCoord2f(s: float, t: float) -> None:
-    tr = tracker()
+    context = _binding._current
+    if context is None:
+        raise NoCurrentContextError()
+    tr = context.tracker
     if tr.lists.compiling is None or not tr.lists.intercept(glTexCoord2f, (s, t)):
         tr.vertices.texcoord = (float(s), float(t), 0.0, 1.0)
+
+
+@gl_command
+def glEdgeFlag(flag: bool) -> None:
+    """Whether the edges that start at the following vertices are boundary edges (drawn
+    in GL_LINE polygon mode; their vertices in GL_POINT mode)."""
+    tracker().vertices.set_edge_flag(bool(flag))
+
+
+@gl_command
+def glEdgeFlagv(flag) -> None:
+    values = np.asarray(flag).reshape(-1)
+    if not values.size:
+        raise TypeError("glEdgeFlagv takes a sequence of one flag, not an empty one")
+    tracker().vertices.set_edge_flag(bool(values[0]))
 
 
 # -- client arrays -------------------------------------------------------------------
@@ -170,6 +191,20 @@ def glColorPointer(size: int, type: int, stride: int, pointer) -> None:
 @outside_begin_end
 def glTexCoordPointer(size: int, type: int, stride: int, pointer) -> None:
     _vertices().set_pointer(GL_TEXTURE_COORD_ARRAY, size, type, stride, pointer)
+
+
+@outside_begin_end
+def glEdgeFlagPointer(stride: int, pointer) -> None:
+    """The GL_EDGE_FLAG_ARRAY: one GLboolean (byte) per vertex; a list of flags is taken as
+    bytes, as PyOpenGL converts it."""
+    if not isinstance(pointer, (bytes, bytearray, memoryview, np.ndarray)):
+        pointer = np.asarray(pointer, dtype=bool).astype(np.uint8)
+    elif isinstance(pointer, np.ndarray) and pointer.dtype.itemsize != 1:
+        pointer = (pointer != 0).astype(np.uint8)
+    _vertices().set_pointer(GL_EDGE_FLAG_ARRAY, 1, GL_UNSIGNED_BYTE, stride, pointer)
+
+
+glEdgeFlagPointerb = glEdgeFlagPointer
 
 
 def _float_pointer(array: int, values, default_size: int | None = None) -> None:

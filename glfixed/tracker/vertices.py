@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import ctypes
+import itertools
 from dataclasses import dataclass
 
 import numpy as np
@@ -22,9 +24,39 @@ _ARRAY_RULES = {
     GL_NORMAL_ARRAY: ((3,), (GL_BYTE, GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE)),
     GL_COLOR_ARRAY: ((3, 4), tuple(_ARRAY_TYPES)),
     GL_TEXTURE_COORD_ARRAY: ((1, 2, 3, 4), (GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE)),
+    GL_EDGE_FLAG_ARRAY: ((1,), (GL_UNSIGNED_BYTE,)),  # GLboolean
+    # GL 1.4
+    GL_SECONDARY_COLOR_ARRAY: ((3,), tuple(_ARRAY_TYPES)),
+    GL_FOG_COORD_ARRAY: ((1,), (GL_FLOAT, GL_DOUBLE)),
 }
 #: the value GL fills in for components an array or command does not give
-_PAD = {GL_VERTEX_ARRAY: (0.0, 0.0, 0.0, 1.0), GL_TEXTURE_COORD_ARRAY: (0.0, 0.0, 0.0, 1.0), GL_COLOR_ARRAY: (0.0, 0.0, 0.0, 1.0)}
+_PAD = {GL_VERTEX_ARRAY: (0.0, 0.0, 0.0, 1.0), GL_TEXTURE_COORD_ARRAY: (0.0, 0.0, 0.0, 1.0), GL_COLOR_ARRAY: (0.0, 0.0, 0.0, 1.0),
+        GL_SECONDARY_COLOR_ARRAY: (0.0, 0.0, 0.0, 1.0)}
+
+
+def texcoord_array(unit: int) -> int | tuple[int, int]:
+    """The key of ``unit``'s texture coordinate array in :attr:`Vertices.arrays` (unit 0: the enum)."""
+    return GL_TEXTURE_COORD_ARRAY if unit == 0 else (GL_TEXTURE_COORD_ARRAY, unit)
+
+
+@dataclass
+class VertexExtras:
+    """Per-vertex GL 1.3-1.4 attributes: texture coordinates of units 1.. (n, units - 1, 4),
+    secondary colours (n, 4) and fog coordinates (n,), float32."""
+
+    texcoords: np.ndarray
+    secondary_color: np.ndarray
+    fog_coord: np.ndarray
+
+    @staticmethod
+    def of_rows(rows: list[tuple]) -> VertexExtras:
+        n = len(rows)
+        units = defaults.MAX_TEXTURE_UNITS - 1
+        return VertexExtras(
+            np.array([r[0] for r in rows], dtype=np.float32).reshape(n, units, 4),
+            np.array([r[1] for r in rows], dtype=np.float32).reshape(n, 4),
+            np.array([r[2] for r in rows], dtype=np.float32).reshape(n),
+        )
 
 
 def normalized_integers(values: np.ndarray, dtype) -> np.ndarray:
@@ -44,6 +76,8 @@ class ClientArray:
     type: int
     stride: int
     data: np.ndarray  # raw bytes (uint8) of the user's buffer
+    #: what the program passed (glGetPointerv returns it)
+    source: object = None
 
     def read(self, indices: np.ndarray, pad: tuple[float, ...] | None, normalize: bool) -> np.ndarray:
         dtype = np.dtype(_ARRAY_TYPES[self.type])
@@ -62,12 +96,25 @@ class ClientArray:
         return values.astype(np.float32)
 
 
-def _as_bytes(pointer) -> np.ndarray:
+def _rows(values: list[tuple[float, ...]], width: int) -> np.ndarray:
+    """(n, width) float32 of per-vertex tuples: one tile when every vertex has the same one."""
+    n = len(values)
+    if n and values.count(values[0]) == n:
+        return np.tile(np.array(values[0], dtype=np.float32), (n, 1))
+    return np.fromiter(itertools.chain.from_iterable(values), dtype=np.float32, count=n * width).reshape(n, width)
+
+
+def _as_bytes(pointer, dtype=None) -> np.ndarray:
     if isinstance(pointer, np.ndarray):
         return np.ascontiguousarray(pointer).reshape(-1).view(np.uint8)
     if isinstance(pointer, (bytes, bytearray, memoryview)):
         return np.frombuffer(bytes(pointer), dtype=np.uint8)
-    raise TypeError("client arrays take numpy arrays or bytes (buffer objects are not supported)")
+    if isinstance(pointer, ctypes.Array):
+        return np.frombuffer(bytes(memoryview(pointer).cast("B")), dtype=np.uint8)
+    if dtype is not None and isinstance(pointer, (list, tuple)):
+        # a nested sequence, converted to the array's type as PyOpenGL does
+        return np.ascontiguousarray(pointer, dtype=dtype).reshape(-1).view(np.uint8)
+    raise TypeError("client arrays take numpy arrays, ctypes arrays, sequences or bytes (buffer objects are not supported)")
 
 
 class Vertices:
@@ -78,16 +125,81 @@ class Vertices:
         self.normal = defaults.CURRENT_DEFAULTS[GL_CURRENT_NORMAL]
         self.texcoord = defaults.CURRENT_DEFAULTS[GL_CURRENT_TEXTURE_COORDS]
         self.mode: int | None = None  # inside glBegin/glEnd when not None
-        self._position: list[tuple[float, float, float, float]] = []
-        self._normal: list[tuple[float, float, float]] = []
+        # Pending vertices of glBegin/glEnd primitives, kept across glEnd until the
+        # tracker takes them (one conversion for a run of primitives): positions and
+        # normals flat (x, y, z, w, x, ...), which numpy converts several times faster
+        # than tuples; colours and texture coordinates as the current tuples, most
+        # often one shared by every vertex.
+        self._begin_count = 0  # pending vertices when the open primitive began
+        self._position: list[float] = []
+        self._normal: list[float] = []
         self._color: list[tuple[float, float, float, float]] = []
         self._texcoord: list[tuple[float, float, float, float]] = []
-        self.arrays: dict[int, ClientArray] = {}
-        self.enabled_arrays: set[int] = set()
+        self.arrays: dict[int | tuple[int, int], ClientArray] = {}
+        self.enabled_arrays: set[int | tuple[int, int]] = set()
+        #: glClientActiveTexture's unit: the texture coordinate array commands act on
+        self.client_unit = 0
+        # GL 1.3-1.4 current attributes: (texture coordinates of units 1.., secondary colour, fog coordinate)
+        self.extra: tuple = (((0.0, 0.0, 0.0, 1.0),) * (defaults.MAX_TEXTURE_UNITS - 1),
+                             defaults.CURRENT_DEFAULTS[GL_CURRENT_SECONDARY_COLOR],
+                             defaults.CURRENT_DEFAULTS[GL_CURRENT_FOG_COORD])
+        # per pending vertex, its copy of ``extra``: recorded from the first change of one
+        # on (None: every pending vertex has the current ones)
+        self._extra: list[tuple] | None = None
+        self.edge_flag = defaults.EDGE_FLAG_DEFAULT
+        # glEdgeFlag inside glBegin/glEnd: (vertex index in the primitive from which it
+        # holds, flag), so that glVertex stays free of it; end() turns them into last_edge_flags
+        self._edge_changes: list[tuple[int, bool]] = []
+        self._begin_edge_flag = self.edge_flag
+        #: the edge flags of the primitive the last end() closed (None: all true)
+        self.last_edge_flags: np.ndarray | None = None
 
     @property
     def inside_begin_end(self) -> bool:
         return self.mode is not None
+
+    # -- GL 1.3-1.4 current attributes ------------------------------------------------
+    def _set_extra(self, extra: tuple) -> None:
+        if self._extra is None:
+            if extra == self.extra:
+                return
+            # from now on every vertex records them; the pending ones had the old values
+            self._extra = [self.extra] * len(self._color)
+        self.extra = extra
+
+    @property
+    def has_extras(self) -> bool:
+        """Pending vertices carry GL 1.3-1.4 attributes of their own."""
+        return self._extra is not None
+
+    def unit_texcoord(self, unit: int) -> tuple[float, float, float, float]:
+        """The current texture coordinates of ``unit``."""
+        return self.texcoord if unit == 0 else self.extra[0][unit - 1]
+
+    def set_unit_texcoord(self, unit: int, value: tuple[float, float, float, float]) -> None:
+        """glMultiTexCoord (unit 0 is glTexCoord's)."""
+        if unit == 0:
+            self.texcoord = value
+            return
+        texcoords = list(self.extra[0])
+        texcoords[unit - 1] = value
+        self._set_extra((tuple(texcoords), self.extra[1], self.extra[2]))
+
+    @property
+    def secondary_color(self) -> tuple[float, float, float, float]:
+        return self.extra[1]
+
+    @secondary_color.setter
+    def secondary_color(self, value: tuple[float, float, float, float]) -> None:
+        self._set_extra((self.extra[0], value, self.extra[2]))
+
+    @property
+    def fog_coord(self) -> float:
+        return self.extra[2]
+
+    @fog_coord.setter
+    def fog_coord(self, value: float) -> None:
+        self._set_extra((self.extra[0], self.extra[1], value))
 
     # -- immediate mode ------------------------------------------------------------
     def begin(self, mode: int) -> None:
@@ -96,29 +208,97 @@ class Vertices:
         if mode not in MODES:
             raise GLError(GL_INVALID_ENUM, f"glBegin: not a primitive mode: {int(mode):#x}")
         self.mode = mode
+        self._begin_count = len(self._color)
+        self._edge_changes = []
+        self._begin_edge_flag = self.edge_flag
+
+    def set_edge_flag(self, flag: bool) -> None:
+        """glEdgeFlag: the flag of the vertices that follow."""
+        self.edge_flag = bool(flag)
+        if self.mode is not None:
+            self._edge_changes.append((len(self._color) - self._begin_count, self.edge_flag))
 
     def vertex(self, x: float, y: float, z: float, w: float) -> None:
         if self.mode is None:
             return  # GL: a vertex outside glBegin/glEnd has no effect
-        self._position.append((x, y, z, w))
-        self._normal.append(self.normal)
+        self._position.extend((x, y, z, w))
+        self._normal.extend(self.normal)
         self._color.append(self.color)
         self._texcoord.append(self.texcoord)
+        if self._extra is not None:
+            self._extra.append(self.extra)
 
-    def end(self) -> tuple[int, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    def add_vertex(self, position, normal, color, texcoord) -> None:
+        """A vertex with attributes of its own (an evaluated one): the current values stay."""
+        if self.mode is None:
+            return
+        self._position.extend(position)
+        self._normal.extend(normal)
+        self._color.append(tuple(color))
+        self._texcoord.append(tuple(texcoord))
+        if self._extra is not None:
+            self._extra.append(self.extra)
+
+    def end(self) -> tuple[int, int]:
+        """Close the open primitive: (its mode, its vertex count), its edge flags in
+        :attr:`last_edge_flags`.  Its vertices stay pending, after those of earlier
+        primitives, until :meth:`take` or :meth:`discard`."""
         if self.mode is None:
             raise GLError(GL_INVALID_OPERATION, "glEnd without glBegin")
         mode, self.mode = self.mode, None
+        count = len(self._color) - self._begin_count
+        self.last_edge_flags = self._vertex_edge_flags(count)
+        return mode, count
+
+    def _vertex_edge_flags(self, count: int) -> np.ndarray | None:
+        if not self._edge_changes and self._begin_edge_flag:
+            return None
+        flags = np.full(count, self._begin_edge_flag, bool)
+        for start, flag in self._edge_changes:
+            flags[start:] = flag
+        self._edge_changes = []
+        return flags
+
+    @property
+    def pending(self) -> int:
+        """Vertices of closed (and the open) primitives not taken yet."""
+        return len(self._color)
+
+    def take(self, count: int) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, VertexExtras | None]:
+        """The first ``count`` pending vertices as float32 arrays (position (n, 4), normal
+        (n, 3), colour (n, 4), texcoord (n, 4)) and their GL 1.3-1.4 attributes (None:
+        the current ones); they are no longer pending."""
+        p, n, c, t = self._position, self._normal, self._color, self._texcoord
         arrays = (
-            np.array(self._position, dtype=np.float32).reshape(-1, 4),
-            np.array(self._normal, dtype=np.float32).reshape(-1, 3),
-            np.array(self._color, dtype=np.float32).reshape(-1, 4),
-            np.array(self._texcoord, dtype=np.float32).reshape(-1, 4),
+            np.array(p[: 4 * count], dtype=np.float32).reshape(-1, 4),
+            np.array(n[: 3 * count], dtype=np.float32).reshape(-1, 3),
+            _rows(c[:count], 4),
+            _rows(t[:count], 4),
         )
-        self._position, self._normal, self._color, self._texcoord = [], [], [], []
-        return (mode, *arrays)
+        extras = None
+        if self._extra is not None:
+            extras = VertexExtras.of_rows(self._extra[:count])
+            del self._extra[:count]
+        if count == len(c):
+            self._position, self._normal, self._color, self._texcoord = [], [], [], []
+            self._extra = None  # what follows has the current values until they change
+        else:
+            del p[: 4 * count], n[: 3 * count], c[:count], t[:count]
+        self._begin_count = max(self._begin_count - count, 0)
+        return (*arrays, extras)
+
+    def discard(self, count: int) -> None:
+        """Forget the last ``count`` pending vertices (a primitive that draws nothing)."""
+        if count:
+            del self._position[-4 * count:], self._normal[-3 * count:], self._color[-count:], self._texcoord[-count:]
+            if self._extra is not None:
+                del self._extra[-count:]
 
     # -- client arrays ---------------------------------------------------------------
+    def array_key(self, array: int) -> int | tuple[int, int]:
+        """Where ``array``'s state lives: the texture coordinate array is the client active unit's."""
+        return texcoord_array(self.client_unit) if array == GL_TEXTURE_COORD_ARRAY else array
+
     def set_pointer(self, array: int, size: int, type_: int, stride: int, pointer) -> None:
         sizes, types = _ARRAY_RULES[array]
         # Mesa's order (GL does not rank errors): the stride, the type, the size
@@ -128,12 +308,19 @@ class Vertices:
             raise GLError(GL_INVALID_ENUM, f"array type {int(type_):#x} not allowed here")
         if size not in sizes:
             raise GLError(GL_INVALID_VALUE, f"array size {size} not allowed here")
-        self.arrays[array] = ClientArray(size, type_, stride, _as_bytes(pointer))
+        client = ClientArray(size, type_, stride, _as_bytes(pointer, _ARRAY_TYPES[type_]), pointer)
+        self.arrays[self.array_key(array)] = client
 
     def enable_array(self, array: int, on: bool) -> None:
         if array not in _ARRAY_RULES:
             raise GLError(GL_INVALID_ENUM, f"not a client array: {int(array):#x}")
-        (self.enabled_arrays.add if on else self.enabled_arrays.discard)(array)
+        (self.enabled_arrays.add if on else self.enabled_arrays.discard)(self.array_key(array))
+
+    def array_enabled(self, array: int) -> bool:
+        return self.array_key(array) in self.enabled_arrays
+
+    def client_array(self, array: int) -> ClientArray | None:
+        return self.arrays.get(self.array_key(array))
 
     def gather(self, indices: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """Per-vertex attributes for ``indices`` from the enabled arrays (current values elsewhere)."""
@@ -152,6 +339,39 @@ class Vertices:
             attribute(GL_COLOR_ARRAY, self.color, _PAD[GL_COLOR_ARRAY], True),
             attribute(GL_TEXTURE_COORD_ARRAY, self.texcoord, _PAD[GL_TEXTURE_COORD_ARRAY], False),
         )
+
+    def gather_edge_flags(self, indices: np.ndarray) -> np.ndarray | None:
+        """The edge flags of ``indices``: from the edge flag array when it is enabled,
+        else the current flag (None: all true)."""
+        if GL_EDGE_FLAG_ARRAY in self.enabled_arrays and GL_EDGE_FLAG_ARRAY in self.arrays:
+            return self.arrays[GL_EDGE_FLAG_ARRAY].read(indices, None, False)[:, 0] != 0.0
+        return None if self.edge_flag else np.zeros(len(indices), bool)
+    def gather_extra(self, indices: np.ndarray) -> VertexExtras:
+        """The GL 1.3-1.4 attributes of ``indices``: the enabled arrays (texture coordinates of
+        units 1.., secondary colour, fog coordinate), the current values elsewhere."""
+        n = len(indices)
+        units = defaults.MAX_TEXTURE_UNITS - 1
+        extras = VertexExtras(np.tile(np.array(self.extra[0], np.float32), (n, 1, 1)).reshape(n, units, 4),
+                              np.tile(np.array(self.extra[1], np.float32), (n, 1)),
+                              np.full(n, self.extra[2], np.float32))
+        for unit in range(1, defaults.MAX_TEXTURE_UNITS):
+            key = texcoord_array(unit)
+            if key in self.enabled_arrays and key in self.arrays:
+                extras.texcoords[:, unit - 1] = self.arrays[key].read(indices, _PAD[GL_TEXTURE_COORD_ARRAY], False)
+        for array, target, normalize in ((GL_SECONDARY_COLOR_ARRAY, extras.secondary_color, True),
+                                         (GL_FOG_COORD_ARRAY, None, False)):
+            if array in self.enabled_arrays and array in self.arrays:
+                values = self.arrays[array].read(indices, _PAD.get(array), normalize)
+                if target is None:
+                    extras.fog_coord[:] = values[:, 0]
+                else:
+                    target[:, :3] = values[:, :3]  # the secondary colour's alpha is not part of the array
+        return extras
+
+    def extra_arrays_enabled(self) -> bool:
+        """Whether an array of a GL 1.3-1.4 attribute is enabled."""
+        return any(isinstance(k, tuple) or k in (GL_SECONDARY_COLOR_ARRAY, GL_FOG_COORD_ARRAY)
+                   for k in self.enabled_arrays)
 
     @staticmethod
     def check_index_type(type_: int) -> None:

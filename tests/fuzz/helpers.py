@@ -181,13 +181,36 @@ def _pack_state(getter) -> tuple[int, int, int, int]:
     return tuple(int(v) if v is not None else d for v, d in zip(values, (4, 0, 0, 0)))
 
 
-def read_pixels(fn, x: int, y: int, width: int, height: int, format_: int, type_: int):
-    """glReadPixels decoded by GL's pack rules (GL 2.1 section 4.3.2) into (height, width, n) values in [0, 1].
+#: the types PyOpenGL's glReadPixels allocates for (it raises KeyError, before touching GL, for others)
+_PYOPENGL_READ_TYPES = frozenset({0x1400, 0x1401, 0x1402, 0x1403, 0x1404, 0x1405, 0x1406, 0x140A, 0x1A00,
+                                  *range(0x8032, 0x8037), *range(0x8362, 0x8369)})
 
-    Mesa writes into a buffer of the size those rules give; glfixed's result
-    (bytes for GL_UNSIGNED_BYTE, an array for GL_FLOAT) is read by the same rules.
+
+def _pyopengl_pack_setup() -> None:
+    """What PyOpenGL's glReadPixels does before the call (setupDefaultTransferMode, rankPacking(3)):
+    swap bytes and LSB first to 0, the 3D pack parameters to 0 and the alignment to 1.  The row
+    length and skips stay as they are."""
+    from OpenGL.raw.GL.VERSION import GL_1_1
+
+    for pname, value in ((C.GL_PACK_SWAP_BYTES, 0), (C.GL_PACK_LSB_FIRST, 0), (C.GL_PACK_SKIP_IMAGES, 0),
+                         (C.GL_PACK_IMAGE_HEIGHT, 0), (C.GL_PACK_ALIGNMENT, 1)):
+        GL_1_1.glPixelStorei(pname, value)
+
+
+def read_pixels(fn, x: int, y: int, width: int, height: int, format_: int, type_: int):
+    """glReadPixels as a PyOpenGL program makes it, decoded by GL's pack rules (GL 2.1 section 4.3.2)
+    into (height, width, n) values in [0, 1].
+
+    Mesa gets PyOpenGL's wrapper's pack set-up, then the C entry point with a buffer of
+    the size the pack rules give (PyOpenGL's own is too small once a row length or skip
+    is set); glfixed's result (bytes for GL_UNSIGNED_BYTE, an array for GL_FLOAT) is
+    read by the same rules, from the pack state after the call.
     """
-    if is_mesa(fn):
+    mesa = is_mesa(fn)
+    if mesa and int(type_) in _PYOPENGL_READ_TYPES:
+        _pyopengl_pack_setup()
+    result = None if mesa else fn(x, y, width, height, format_, type_)
+    if mesa:
         from OpenGL import GL
 
         alignment, row_length, skip_rows, skip_pixels = _pack_state(lambda p: GL.glGetIntegerv(p))
@@ -203,17 +226,15 @@ def read_pixels(fn, x: int, y: int, width: int, height: int, format_: int, type_
     # skipped and read pixels; Mesa writes exactly that far
     last_row_end = (skip_rows + max(height, 1) - 1) * stride + (skip_pixels + max(width, 0)) * n * size
     extent = max((skip_rows + max(height, 0)) * stride, last_row_end) + 64
-    if is_mesa(fn):
+    if mesa:
         buffer = (ctypes.c_ubyte * extent)()
         _raw(fn)(x, y, width, height, format_, type_, buffer)
         raw = bytes(buffer)
     else:
-        result = fn(x, y, width, height, format_, type_)
         if result is None:
             return None
-        if isinstance(result, np.ndarray):  # glfixed's GL_FLOAT result: (h, w[, n]) float32, tightly packed
-            return np.asarray(result, dtype=np.float64).reshape(height, width, n)
-        raw = bytes(result) + bytes(max(0, extent - len(result)))
+        raw = np.ascontiguousarray(result).tobytes() if isinstance(result, np.ndarray) else bytes(result)
+        raw += bytes(max(0, extent - len(raw)))
     if width <= 0 or height <= 0:
         return np.zeros((max(height, 0), max(width, 0), n))
     dtype = np.float32 if size == 4 else np.uint8
@@ -286,3 +307,4 @@ def raw_image(fn, *args):
         return fn(*args)
     pixels = None if args[-1] is None else np.ascontiguousarray(args[-1])  # alive until the call returns
     return _raw(fn)(*args[:-1], None if pixels is None else ctypes.c_void_p(pixels.ctypes.data))
+

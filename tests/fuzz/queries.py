@@ -7,7 +7,11 @@ It is the union of three lists:
 * ``glIsEnabled`` of every capability glfixed knows and of the client arrays;
 * each family's own queries (glGetLight, glGetTexParameter, glIsList, ...).
 
-glfixed's own extension enums (``*_GLFIXED``) are left out: Mesa has none of them.
+glfixed's own extension enums (``*_GLFIXED``) are left out: Mesa has none of them.  So
+are the names of the window's colour buffers (:data:`WINDOW_BUFFER_PNAMES`): Mesa's side
+renders into a framebuffer object, whose draw and read buffers are colour attachments
+(``GL_COLOR_ATTACHMENT0``), not ``GL_FRONT``/``GL_BACK``; tests/test_framebuffers.py
+compares glDrawBuffer/glReadBuffer with freeglut + Mesa in a real window instead.
 """
 
 from __future__ import annotations
@@ -17,6 +21,9 @@ import functools
 from fuzz.model import Call
 from fuzz.values import E
 from glfixed import constants as C
+
+#: pnames answered by the window system's framebuffer, which Mesa's side does not have
+WINDOW_BUFFER_PNAMES = frozenset({"GL_DRAW_BUFFER", "GL_READ_BUFFER", *(f"GL_DRAW_BUFFER{i}" for i in range(16))})
 
 #: glGetDoublev is glGetFloatv's twin in glfixed; the sequences ask it (fuzz.families.QUERIES)
 _GETTERS = ("glGetFloatv", "glGetIntegerv", "glGetBooleanv")
@@ -44,7 +51,7 @@ def glget_pnames() -> tuple[str, ...]:
     try:
         found = []
         for value, name in sorted(_gl_names().items()):
-            if name.endswith("_BIT") or value in (0, 1):
+            if name.endswith("_BIT") or value in (0, 1) or name in WINDOW_BUFFER_PNAMES:
                 continue
             glGetFloatv(value)
             if glGetError() == C.GL_NO_ERROR:

@@ -5,8 +5,10 @@ the fuzzer names the rule and stops comparing that sequence (what follows would
 inherit the difference).  Each rule points at the place the difference is
 documented.  Nothing else is ever exempt.
 
-Rules marked ``temporary`` stand for fixes that live on other branches: the lead
-deletes them when those branches merge, and the fuzzer then checks the fix.
+There are no temporary rules: the ones that stood for fixes on other branches
+(three-value colours, colour-material fidelity, per-face polygon modes, the scissor
+and stencil tests, polygon offset and stipples) were deleted when those branches
+merged, and the fuzzer now checks the fixes.
 """
 
 from __future__ import annotations
@@ -26,10 +28,9 @@ class Rule:
     #: where the difference is documented
     where: str
     applies: Callable[..., bool]
-    temporary: bool = False
 
     def __str__(self) -> str:
-        return f"{self.name} ({'TEMPORARY, ' if self.temporary else ''}{self.where})"
+        return f"{self.name} ({self.where})"
 
 
 # -- what the rules look at -------------------------------------------------------------------------
@@ -95,7 +96,7 @@ def _rounding_edges(mismatch, evidence) -> bool:
     f = np.asarray(twin[-1].glfixed.result, dtype=np.float64).reshape(-1)
     g = np.asarray(mismatch.glfixed, dtype=np.float64).reshape(-1)
     m = np.asarray(mismatch.mesa, dtype=np.float64).reshape(-1)[: g.size]
-    if f.shape != g.shape:
+    if f.shape != g.shape or not f.size:
         return False
     slack = 1e-6 * max(1.0, float(np.max(np.abs(f))))
     edge = np.abs(f) if call.name.endswith("Booleanv") else np.abs(np.abs(f) % 1.0 - 0.5)
@@ -245,16 +246,43 @@ _SCALAR_FORMS = {"glLightf", "glLighti", "glLightModelf", "glLightModeli", "glMa
                  "glFogi", "glTexEnvf", "glTexEnvi", "glTexGenf", "glTexGeni", "glTexGend"}
 
 
+#: scalar forms Mesa pads only while compiling a display list (its save_TexParameterf stores
+#: (x, 0, 0, 0) as glTexParameterfv; outside lists it records GL_INVALID_ENUM as glfixed does)
+_LISTED_SCALAR_FORMS = {"glTexParameterf", "glTexParameteri"}
+
+
+def _scalar_with_vector_pname(call) -> bool:
+    return (call.name in _SCALAR_FORMS | _LISTED_SCALAR_FORMS
+            and any(int(a) in _VECTOR_PNAMES | {C.GL_TEXTURE_BORDER_COLOR} for a in call.args[:-1]
+                    if isinstance(a, int)))
+
+
 def _scalar_form(mismatch, evidence) -> bool:
     """glLightf(GL_DIFFUSE, x) and the like: the reference pages accept only single-valued pnames in the
-    scalar forms (GL_INVALID_ENUM otherwise); Mesa takes (x, 0, 0, 0), or for glMaterial reads past x."""
+    scalar forms (GL_INVALID_ENUM otherwise); Mesa takes (x, 0, 0, 0), or for glMaterial reads past x,
+    and so does its display-list compiler for glTexParameterf/i(GL_TEXTURE_BORDER_COLOR).  Explains
+    the error of such a call, and of a glCallList(s) of a list holding one."""
     call = mismatch.call
-    return (mismatch.kind == "error" and call is not None and call.name in _SCALAR_FORMS
-            and any(int(a) in _VECTOR_PNAMES for a in call.args[:-1] if isinstance(a, int))
-            and mismatch.glfixed == C.GL_INVALID_ENUM and mismatch.mesa == C.GL_NO_ERROR)
+    if not (mismatch.kind == "error" and call is not None and mismatch.glfixed == C.GL_INVALID_ENUM
+            and mismatch.mesa == C.GL_NO_ERROR):
+        return False
+    if call.name in _SCALAR_FORMS:
+        return _scalar_with_vector_pname(call)
+    compiling, listed = False, False  # a list is being compiled; one holds such a call
+    for step in evidence.steps[: mismatch.index]:
+        if step.call.name == "glNewList" and step.glfixed.error == 0:
+            compiling = True
+        elif step.call.name == "glEndList":
+            compiling = False
+        elif compiling and _scalar_with_vector_pname(step.call):
+            listed = True
+    if call.name in _LISTED_SCALAR_FORMS:
+        return compiling and _scalar_with_vector_pname(call)
+    return listed and call.name in ("glCallList", "glCallLists")
 
 
-_MATRICES = {C.GL_MODELVIEW_MATRIX, C.GL_PROJECTION_MATRIX, C.GL_TEXTURE_MATRIX}
+_MATRICES = {C.GL_MODELVIEW_MATRIX, C.GL_PROJECTION_MATRIX, C.GL_TEXTURE_MATRIX, C.GL_TRANSPOSE_MODELVIEW_MATRIX,
+             C.GL_TRANSPOSE_PROJECTION_MATRIX, C.GL_TRANSPOSE_TEXTURE_MATRIX}
 _ROUNDED = {("glGetLightiv", p) for p in (C.GL_POSITION, C.GL_SPOT_DIRECTION, C.GL_SPOT_EXPONENT, C.GL_SPOT_CUTOFF,
                                            C.GL_CONSTANT_ATTENUATION, C.GL_LINEAR_ATTENUATION,
                                            C.GL_QUADRATIC_ATTENUATION)}
@@ -265,7 +293,7 @@ def _integer_rounding(mismatch, evidence) -> bool:
     """The integer query rounds (GL 2.1 6.1.2, the glGetLight page) where Mesa maps a matrix to the integer
     range or truncates: checked value by value against the float query of the same state."""
     call = mismatch.call
-    if mismatch.kind not in ("state", "result") or call is None:
+    if mismatch.kind not in ("state", "result") or call is None or not call.args:
         return False
     if call.name == "glGetIntegerv" and int(call.args[0]) in _MATRICES:
         float_query, mesa_int = "glGetFloatv", _mesa_float_to_int
@@ -348,8 +376,63 @@ MATERIAL_IN_BEGIN = Rule(
     "glMaterial between glBegin and glEnd applies to the whole primitive (a glfixed limit; "
     "tests/test_state_conformance.py xfails it)", "README Known limits", _material_in_begin)
 SCALAR_FORM_VECTOR_PNAME = Rule(
-    "scalar forms (glLightf, glFogi, glTexEnvf ...) reject vector pnames; Mesa pads the value with zeros",
+    "scalar forms (glLightf, glFogi, glTexEnvf ...) reject vector pnames; Mesa pads the value with zeros "
+    "(and its list compiler does so for glTexParameterf/i)",
     "README Known limits; the glLight, glLightModel, glMaterial, glFog, glTexEnv, glTexGen pages", _scalar_form)
+def _listed_integer_border(mismatch, evidence) -> bool:
+    """Mesa 22.3.6 (measured): glTexParameteriv(GL_TEXTURE_BORDER_COLOR) compiled into a display list
+    does not map the integers to [0, 1] (GL 2.1 table 2.9, as Mesa does in immediate mode): 1, 2 or
+    1000 become a border colour of 1.0.  Explains the border colour's queries, and pictures."""
+    compiling = listed = False
+    for step in evidence.steps:
+        if step.call.name == "glNewList" and step.glfixed.error == 0:
+            compiling = True
+        elif step.call.name == "glEndList":
+            compiling = False
+        elif (compiling and step.call.name == "glTexParameteriv" and len(step.call.args) == 3
+              and int(step.call.args[1]) == C.GL_TEXTURE_BORDER_COLOR):
+            listed = True
+    if not listed:
+        return False
+    if mismatch.kind == "image":
+        return True
+    call = mismatch.call
+    return (mismatch.kind in ("state", "result") and call is not None
+            and call.name in ("glGetTexParameteriv", "glGetTexParameterfv") and len(call.args) == 2
+            and int(call.args[1]) == C.GL_TEXTURE_BORDER_COLOR)
+
+
+LISTED_INTEGER_BORDER = Rule(
+    "Mesa 22.3.6 bug: a glTexParameteriv border colour compiled into a display list is not mapped to "
+    "[0, 1] (1 becomes 1.0)", "README Known limits (measured)", _listed_integer_border)
+
+
+_POINTERS = ("glVertexPointer", "glNormalPointer", "glColorPointer", "glTexCoordPointer")
+_ARRAY_FIELDS = {getattr(C, f"GL_{a}_ARRAY_{f}") for a in ("VERTEX", "NORMAL", "COLOR", "TEXTURE_COORD")
+                 for f in ("SIZE", "TYPE", "STRIDE") if hasattr(C, f"GL_{a}_ARRAY_{f}")}
+
+
+def _negative_stride_kept(mismatch, evidence) -> bool:
+    """Mesa 22.3.6 (measured): gl*Pointer with a negative stride records GL_INVALID_VALUE and stores the
+    size, type and stride all the same; GL 2.1 section 2.5 says a failed command changes nothing, as in
+    glfixed.  Explains the array's queries and the pictures drawn after it."""
+    bad = [s for s in evidence.steps if s.call.name in _POINTERS and s.glfixed.error == C.GL_INVALID_VALUE
+           and any(isinstance(a, int) and not isinstance(a, bool) and int(a) < 0 for a in s.call.args[:-1])]
+    if not bad:
+        return False
+    if mismatch.kind == "image":
+        return True
+    call = mismatch.call
+    return (mismatch.kind in ("state", "result") and call is not None and call.name.startswith("glGet")
+            and bool(call.args) and isinstance(call.args[0], int) and int(call.args[0]) in _ARRAY_FIELDS)
+
+
+NEGATIVE_STRIDE_KEPT = Rule(
+    "Mesa 22.3.6 bug: gl*Pointer with a negative stride records GL_INVALID_VALUE but keeps the new size, "
+    "type and stride (GL 2.1 2.5: an erring command changes nothing)", "README Known limits (measured)",
+    _negative_stride_kept)
+
+
 INTEGER_QUERIES_ROUND = Rule(
     "integer queries of matrices, light positions/directions/scalars and texgen planes round to the nearest "
     "integer; Mesa maps matrices like colours and truncates the rest",
@@ -489,17 +572,6 @@ LINE_LOOP_FORMAT_GROWTH = Rule(
     "segment wrongly", "README Known limits (measured)", _loop_format_grows)
 
 
-def _read_pixels_format(mismatch, evidence) -> bool:
-    call = mismatch.call
-    return (mismatch.kind == "error" and call is not None and call.name == "glReadPixels"
-            and mismatch.glfixed == C.GL_INVALID_ENUM and mismatch.mesa == C.GL_INVALID_OPERATION)
-
-
-READ_PIXELS_FORMAT = Rule(
-    "glReadPixels with an unknown format records GL_INVALID_ENUM (the glReadPixels page); Mesa GL_INVALID_OPERATION",
-    "README Known limits; the glReadPixels page", _read_pixels_format)
-
-
 _INDEX_TYPES = {C.GL_UNSIGNED_BYTE, C.GL_UNSIGNED_SHORT, C.GL_UNSIGNED_INT}
 
 
@@ -548,65 +620,37 @@ def _arrays_without_vertex_array(mismatch, evidence) -> bool:
 ARRAYS_WITHOUT_VERTEX_ARRAY = Rule(
     "glDrawArrays/glDrawElements with GL_VERTEX_ARRAY disabled draw nothing (GL 2.1 2.8); Mesa draws at "
     "the current position", "README Known limits; GL 2.1 section 2.8", _arrays_without_vertex_array)
-# -- temporary: fixed on other branches (delete at merge) ------------------------------------------------
-def _lenient_colors(mismatch, evidence) -> bool:
-    if mismatch.kind != "error" or mismatch.call is None:
-        return False
+# -- documented glfixed choices (README) -----------------------------------------------------------
+def _compressed_formats(mismatch, evidence) -> bool:
     call = mismatch.call
-    return (call.name in ("glLightfv", "glMaterialfv", "glLightModelfv")
-            and any(isinstance(a, tuple) and len(a) == 3 for a in call.args)
-            and mismatch.glfixed == C.GL_INVALID_VALUE and mismatch.mesa == C.GL_NO_ERROR)
+    return (mismatch.kind in ("state", "result") and call is not None and call.name.startswith("glGet")
+            and bool(call.args) and isinstance(call.args[0], int)
+            and int(call.args[0]) in (C.GL_NUM_COMPRESSED_TEXTURE_FORMATS, C.GL_COMPRESSED_TEXTURE_FORMATS)
+            and not np.any(np.asarray(mismatch.glfixed, np.float64)))
 
 
-def _color_material_at_draw(mismatch, evidence) -> bool:
-    tracked = any(s.color_material for s in _draw_states(evidence)) or any(
-        s.call.args and s.call.args[0] == C.GL_COLOR_MATERIAL for s in _steps_named(evidence, "glEnable"))
-    if not tracked:
-        return False
-    if mismatch.kind in ("state", "result"):
-        return mismatch.call is not None and mismatch.call.name == "glGetMaterialfv"
-    return mismatch.kind == "image"
+_INERT = {C.GL_POINT_SMOOTH, C.GL_LINE_SMOOTH, C.GL_POLYGON_SMOOTH, C.GL_DITHER}
 
 
 def _enabled_at_some_point(evidence, caps: set[int]) -> bool:
     return any(int(s.call.args[0]) in caps for s in _steps_named(evidence, "glEnable"))
 
 
-_INERT = {C.GL_POINT_SMOOTH, C.GL_LINE_SMOOTH, C.GL_POLYGON_SMOOTH, C.GL_DITHER, C.GL_MULTISAMPLE, C.GL_AUTO_NORMAL}
-_BEING_IMPLEMENTED = {C.GL_SCISSOR_TEST, C.GL_STENCIL_TEST, C.GL_POLYGON_OFFSET_FILL, C.GL_LINE_STIPPLE,
-                      C.GL_POLYGON_STIPPLE}
-
+COMPRESSED_FORMATS = Rule(
+    "glfixed stores every texture uncompressed: GL_NUM_COMPRESSED_TEXTURE_FORMATS is 0", "README Known limits",
+    _compressed_formats)
 RECORDED_WITHOUT_EFFECT = Rule(
-    "smoothing, dithering, multisampling and GL_AUTO_NORMAL are recorded but do not change glfixed's picture",
-    "README Known limits", lambda m, e: m.kind == "image" and _enabled_at_some_point(e, _INERT))
-TEMPORARY_INERT_TESTS = Rule(
-    "the scissor and stencil tests, polygon offset and stipples are recorded without effect on this branch",
-    "issue 9 item 3, branches 'buffers' and 'geom'; README Known limits",
-    lambda m, e: m.kind == "image" and _enabled_at_some_point(e, _BEING_IMPLEMENTED), temporary=True)
-
-
-def _polygon_mode(mismatch, evidence) -> bool:
-    return mismatch.kind == "image" and any(
-        int(s.call.args[1]) != C.GL_FILL for s in _steps_named(evidence, "glPolygonMode"))
-
-
-TEMPORARY_POLYGON_MODE = Rule(
-    "glPolygonMode per face, drawing polygons' own edges (glfixed today: the front mode for all, triangle edges)",
-    "issue 9 item 2, branch 'geom'; README Known limits", _polygon_mode, temporary=True)
-TEMPORARY_LENIENT_COLORS = Rule(
-    "three-value colours to glLight/glMaterial/glLightModel are taken as (r, g, b, 1)",
-    "issue 9 item 7, branch 'names'", _lenient_colors, temporary=True)
-TEMPORARY_COLOR_MATERIAL_AT_DRAW = Rule(
-    "with GL_COLOR_MATERIAL on, the current colour is written into the material at each draw",
-    "issue 9 item 8, branch 'names'", _color_material_at_draw, temporary=True)
+    "smoothing and dithering are recorded but do not change glfixed's picture",
+    "README Covered (\"Recorded but without effect on the image\")",
+    lambda m, e: m.kind == "image" and _enabled_at_some_point(e, _INERT))
 
 #: every exemption there is
 RULES: tuple[Rule, ...] = (
     NON_FINITE, ROUNDING_EDGES, VERTEX_OUTSIDE_BEGIN, LINE_ENDS, POLYGON_SPLIT, SHININESS_ZERO, COLOR_MATERIAL_BACK, FOG_BEFORE_CLAMP, GENERATE_MIPMAP_FILTER,
     SCALAR_FORM_VECTOR_PNAME, INTEGER_QUERIES_ROUND, EMPTY_LEVEL_INTERNAL_FORMAT, BOOLEANS_READ_AS_ONE,
-    RECORDED_WITHOUT_EFFECT, MATERIAL_IN_BEGIN, EMULATED_WRAP, COMPILE_AND_EXECUTE_BEGIN_END, ARRAYS_WITHOUT_VERTEX_ARRAY, READ_PIXELS_FORMAT,
+    RECORDED_WITHOUT_EFFECT, MATERIAL_IN_BEGIN, EMULATED_WRAP, COMPILE_AND_EXECUTE_BEGIN_END, ARRAYS_WITHOUT_VERTEX_ARRAY,
     SATURATE_DESTINATION, LISTED_INDEX_TYPE, LINE_LOOP_FORMAT_GROWTH, STALE_TEXCOORDS,
-    TEMPORARY_LENIENT_COLORS, TEMPORARY_COLOR_MATERIAL_AT_DRAW, TEMPORARY_POLYGON_MODE, TEMPORARY_INERT_TESTS,
+    COMPRESSED_FORMATS, LISTED_INTEGER_BORDER, NEGATIVE_STRIDE_KEPT,
 )
 
 

@@ -34,10 +34,11 @@ from glfixed.testing import compare_images
 
 WIDTH, HEIGHT = 31, 23  # odd: NDC 0 lands on a pixel centre, not on the edge between two
 
-#: what every sequence starts with: the viewport a window system sets (Mesa's surfaceless
-#: context starts at 0 x 0), a cleared framebuffer, and client arrays with data behind them
+#: what every sequence starts with: the viewport and scissor box a window system sets (Mesa's
+#: surfaceless context starts at 0 x 0), a cleared framebuffer, and client arrays with data behind them
 PROLOGUE = (
     Call("glViewport", (0, 0, WIDTH, HEIGHT)),
+    Call("glScissor", (0, 0, WIDTH, HEIGHT)),
     Call("glClear", (Enum(C.GL_COLOR_BUFFER_BIT | C.GL_DEPTH_BUFFER_BIT, "GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT"),)),
     *ARRAY_PROLOGUE,
 )

@@ -177,7 +177,11 @@ def _list_begin_block(draw) -> list[Call]:
 def sequences(max_items: int = 16) -> st.SearchStrategy[list[Call]]:
     """Lists of calls (the prologue not included: the runner adds it)."""
     single = _family_choice(_BLOCK_ONLY)
-    unlisted = _family_choice(_BLOCK_ONLY | _LIST_CALLS)
+    # no glVertex outside glBegin/glEnd in a list body: undefined (the glVertex page), and Mesa 22.3.6
+    # corrupts its heap compiling one before a primitive with more attributes (measured: glVertex3sv,
+    # then glBegin(GL_POINTS), glColor4f, glNormal3f, glTexCoord2f, glVertex3f ..., glEndList aborts)
+    vertices = {c.name for c in _commands(lambda c: c.name.startswith("glVertex") and "Pointer" not in c.name)}
+    unlisted = _family_choice(_BLOCK_ONLY | _LIST_CALLS | vertices)
     begin = _begin_block(single, with_lists=True)
     item = pick(
         single.map(lambda c: [c]), single.map(lambda c: [c]), single.map(lambda c: [c]),

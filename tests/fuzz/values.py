@@ -56,9 +56,9 @@ def E(name: str) -> Enum:
 class Color3(tuple):
     """A colour given three values, as PyOpenGL programs pass them to glLight/glMaterial/glLightModel.
 
-    Mesa reads four values from the pointer PyOpenGL passes; the fuzzer gives
-    Mesa (r, g, b, 1), what issue 9 makes glfixed take (see
-    rules.TEMPORARY_LENIENT_COLORS).
+    Mesa reads four values from the pointer PyOpenGL passes (the fourth from
+    memory past the array); the fuzzer gives Mesa (r, g, b, 1), what glfixed
+    takes (README, Known limits), so both sides must then agree.
     """
 
 
