@@ -475,3 +475,15 @@ def test_a_shorter_tex_coord_fills_in_zero_zero_one(gl):
         glTexCoord3f(0.5, 0.5, 0.5)
         assert list(glGetFloatv(GL_CURRENT_TEXTURE_COORDS)) == [0.5, 0.5, 0.5, 1.0]
 
+
+def test_polygon_stipple_rows_overlapping_in_client_memory_overwrite(gl):
+    # a pack row length of 5 bits puts the 32-bit rows 1 byte apart: each row is written as
+    # whole bytes, bottom row first, and replaces what the rows before it wrote (Mesa 22.3.6,
+    # measured by the state fuzzer; counted here by hand)
+    glPixelStorei(GL_PACK_ROW_LENGTH, 5)
+    glPixelStorei(GL_PACK_SKIP_PIXELS, 1)
+    glPixelStorei(GL_PACK_SKIP_ROWS, 1)
+    glPixelStorei(GL_PACK_ALIGNMENT, 1)
+    data = bytes(np.asarray(glGetPolygonStipple(), dtype=np.uint8))  # the default pattern: all ones
+    # row y covers bytes 1 + y .. 5 + y: 0x7F (the skipped bit is 0), 0xFF, 0xFF, 0xFF, 0x80
+    assert data == bytes([0]) + bytes([0x7F] * 32) + bytes([0xFF, 0xFF, 0xFF, 0x80])

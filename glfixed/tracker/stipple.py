@@ -70,11 +70,20 @@ def unpack_polygon_stipple(data, store: dict) -> tuple[int, ...]:
 
 
 def pack_polygon_stipple(rows: tuple[int, ...], store: dict) -> np.ndarray:
-    """The bitmap glGetPolygonStipple returns for ``rows`` under the pack state ``store`` (uint8)."""
+    """The bitmap glGetPolygonStipple returns for ``rows`` under the pack state ``store`` (uint8).
+
+    Each row is written as whole bytes, bottom row first, the bits before GL_PACK_SKIP_PIXELS
+    and after the row 0, so where a row length shorter than 32 makes rows overlap, a later
+    row's bytes replace an earlier one's (as Mesa 22.3.6 writes them, measured by the state fuzzer).
+    """
     stride, skip_rows, skip_pixels, lsb = _layout(
         store, GL_PACK_ALIGNMENT, GL_PACK_ROW_LENGTH, GL_PACK_SKIP_ROWS, GL_PACK_SKIP_PIXELS, GL_PACK_LSB_FIRST)
     byte, shift = _bit_positions(stride, skip_rows, skip_pixels, lsb)
     out = np.zeros(int(byte.max()) + 1, np.uint8)
     bits = (np.array(rows, np.uint64)[:, None] >> np.arange(SIZE, dtype=np.uint64)[None, :]) & np.uint64(1)
-    np.bitwise_or.at(out, byte.reshape(-1), (bits.reshape(-1).astype(np.uint8) << shift.reshape(-1).astype(np.uint8)))
+    for y in range(SIZE):
+        first, last = int(byte[y, 0]), int(byte[y, -1])
+        row = np.zeros(last - first + 1, np.uint8)
+        np.bitwise_or.at(row, byte[y] - first, bits[y].astype(np.uint8) << shift[y].astype(np.uint8))
+        out[first : last + 1] = row
     return out
