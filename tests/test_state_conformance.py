@@ -487,3 +487,24 @@ def test_polygon_stipple_rows_overlapping_in_client_memory_overwrite(gl):
     data = bytes(np.asarray(glGetPolygonStipple(), dtype=np.uint8))  # the default pattern: all ones
     # row y covers bytes 1 + y .. 5 + y: 0x7F (the skipped bit is 0), 0xFF, 0xFF, 0xFF, 0x80
     assert data == bytes([0]) + bytes([0x7F] * 32) + bytes([0xFF, 0xFF, 0xFF, 0x80])
+
+
+def test_bitmap_with_a_negative_size_is_an_error(gl):
+    # the glBitmap page: GL_INVALID_VALUE for a negative width or height, and nothing changes
+    # (it raised ValueError from the unpacking; found by the state fuzzer)
+    glRasterPos2f(0.0, 0.0)
+    before = glGetFloatv(GL_CURRENT_RASTER_POSITION)
+    glBitmap(1, -1, 0.0, 0.0, 3.0, 0.0, bytes(16))
+    assert glGetError() == GL_INVALID_VALUE
+    np.testing.assert_array_equal(glGetFloatv(GL_CURRENT_RASTER_POSITION), before)
+    glBegin(GL_POINTS)
+    glBitmap(-1, 1, 0.0, 0.0, 3.0, 0.0, bytes(16))
+    glEnd()
+    assert glGetError() == GL_INVALID_OPERATION
+
+
+def test_glget_knows_every_framebuffer_pname(gl):
+    # glGet builds the framebuffer answers only for FRAMEBUFFER_PNAMES: the set must be their keys
+    from glfixed.tracker.buffers import FRAMEBUFFER_PNAMES
+
+    assert set(gl.tracker.framebuffer_queries()) == set(FRAMEBUFFER_PNAMES)

@@ -107,6 +107,9 @@ def glBitmap(width: int, height: int, xorig: float, yorig: float, xmove: float, 
     """Draw a bitmap at the raster position in the raster colour and move the raster
     position by (xmove, ymove) (GL 2.1 section 3.7)."""
     t = tracker()
+    if int(width) < 0 or int(height) < 0:  # nothing to unpack: GL_INVALID_VALUE when it runs (or at glCallList)
+        bitmap_mask(width, height, xorig, yorig, xmove, ymove, np.zeros((0, 0), bool))
+        return
     try:
         mask = unpack_bitmap(int(width), int(height), bitmap, t.pixel_store)
     except GLError as error:

@@ -206,4 +206,11 @@ class FragmentOps:
         }
 
 
-__all__ = ["FragmentOps", "FRONT", "BACK"]
+#: the pnames :meth:`FragmentOps.framebuffer_queries` answers (so glGet builds that dict only for them)
+FRAMEBUFFER_PNAMES = frozenset({
+    GL_RED_BITS, GL_GREEN_BITS, GL_BLUE_BITS, GL_ALPHA_BITS, GL_DEPTH_BITS, GL_STENCIL_BITS, GL_SAMPLES,
+    GL_SAMPLE_BUFFERS, GL_DOUBLEBUFFER, GL_STEREO, GL_AUX_BUFFERS, GL_INDEX_BITS, GL_RGBA_MODE, GL_INDEX_MODE,
+    *accumulation.BITS_QUERIES, GL_STENCIL_REF, GL_STENCIL_BACK_REF, *MASK_QUERIES,
+})
+
+__all__ = ["FragmentOps", "FRONT", "BACK", "FRAMEBUFFER_PNAMES"]

@@ -18,7 +18,7 @@ from glfixed.frame import TRIANGLES, Accum, Clear, Draw, FramebufferConfig, LINE
 from glfixed.tracker import accumulation, defaults
 from glfixed.tracker.assembly import VERTICES_PER_PRIMITIVE, assemble
 from glfixed.tracker.attributes import MAX_ATTRIB_STACK_DEPTH, AttribStack
-from glfixed.tracker.buffers import FragmentOps
+from glfixed.tracker.buffers import FRAMEBUFFER_PNAMES, FragmentOps
 from glfixed.tracker.client_attributes import ClientAttribStack
 from glfixed.tracker import queries
 from glfixed.tracker.clip_planes import ClipPlanes
@@ -812,7 +812,7 @@ class Tracker(FragmentOps):
             GL_MAX_VIEWPORT_DIMS: defaults.MAX_VIEWPORT_DIMS,
             GL_ATTRIB_STACK_DEPTH: len(self.attributes.entries),
             GL_MAX_ATTRIB_STACK_DEPTH: MAX_ATTRIB_STACK_DEPTH,
-            **self.framebuffer_queries(),
+            **(self.framebuffer_queries() if pname in FRAMEBUFFER_PNAMES else {}),
             GL_MAX_CLIP_PLANES: defaults.MAX_CLIP_PLANES,
             GL_EDGE_FLAG: self.vertices.edge_flag,
             GL_EDGE_FLAG_ARRAY: GL_EDGE_FLAG_ARRAY in self.vertices.enabled_arrays,

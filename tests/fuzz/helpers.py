@@ -308,3 +308,24 @@ def raw_image(fn, *args):
     pixels = None if args[-1] is None else np.ascontiguousarray(args[-1])  # alive until the call returns
     return _raw(fn)(*args[:-1], None if pixels is None else ctypes.c_void_p(pixels.ctypes.data))
 
+
+def polygon_stipple(fn):
+    """glGetPolygonStipple as the client memory GL writes under the pack state (PyOpenGL answers
+    128 signed bytes): on Mesa a buffer large enough for any pack state the table sets, compared
+    over the bytes glfixed returns."""
+    if is_mesa(fn):
+        buffer = (ctypes.c_ubyte * 4096)()
+        _raw(fn)(buffer)
+        return np.frombuffer(bytes(buffer), dtype=np.uint8).astype(np.float64).view(Unsized)
+    result = fn()
+    return None if result is None else np.asarray(result).astype(np.uint8).reshape(-1).astype(np.float64)
+
+
+def clip_plane(fn, plane: int):
+    """glGetClipPlane: four doubles (PyOpenGL sizes it; the state dump asks it often)."""
+    if is_mesa(fn):
+        buffer = (ctypes.c_double * 4)()
+        _raw(fn)(int(plane), buffer)
+        return np.frombuffer(bytes(buffer), dtype=np.float64).copy()
+    result = fn(plane)
+    return None if result is None else np.asarray(result, dtype=np.float64).reshape(-1)

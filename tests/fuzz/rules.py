@@ -73,6 +73,10 @@ def _unspecified_non_finite(mismatch, evidence) -> bool:
     if mismatch.kind in ("state", "result"):
         if _non_finite(mismatch.glfixed) or _non_finite(mismatch.mesa):
             return True
+        if _raster_state(mismatch.call) and any(
+                s.call.name.startswith(("glRasterPos", "glWindowPos")) and _non_finite(s.call.args)
+                for s in evidence.steps):
+            return True  # what a non-finite raster position leaves (its validity too) is unspecified
         twin = _FLOAT_TWIN.get(mismatch.call.name)
         return twin is not None and any(
             _non_finite(s.glfixed.result) or _non_finite(s.mesa.result)
@@ -80,6 +84,15 @@ def _unspecified_non_finite(mismatch, evidence) -> bool:
     if mismatch.kind == "image":
         return any(_non_finite(c) for c in evidence.commands)
     return False
+
+
+_RASTER_STATE = {C.GL_CURRENT_RASTER_POSITION, C.GL_CURRENT_RASTER_POSITION_VALID, C.GL_CURRENT_RASTER_DISTANCE,
+                 C.GL_CURRENT_RASTER_COLOR, C.GL_CURRENT_RASTER_SECONDARY_COLOR, C.GL_CURRENT_RASTER_TEXTURE_COORDS}
+
+
+def _raster_state(call) -> bool:
+    return (call is not None and call.name.startswith("glGet") and bool(call.args) and isinstance(call.args[0], int)
+            and int(call.args[0]) in _RASTER_STATE)
 
 
 def _rounding_edges(mismatch, evidence) -> bool:
@@ -109,9 +122,11 @@ def _vertex_outside_begin(mismatch, evidence) -> bool:
     (glfixed ignores it; after one, Mesa's current texture coordinates kept a stale component, measured)."""
     if mismatch.kind in ("state", "result"):
         call = mismatch.call
-        if not (call is not None and call.name.startswith("glGet") and call.args and isinstance(call.args[0], int)
-                and int(call.args[0]) in _CURRENT):
-            return False
+        tracked = call is not None and call.name.startswith("glGetMaterial") and any(
+            s.call.args and s.call.args[0] == C.GL_COLOR_MATERIAL for s in _steps_named(evidence, "glEnable"))
+        if not tracked and not (call is not None and call.name.startswith("glGet") and call.args
+                                and isinstance(call.args[0], int) and int(call.args[0]) in _CURRENT):
+            return False  # the current attributes, and the material GL_COLOR_MATERIAL copies them into
     elif mismatch.kind != "image":
         return False
     return any(s.call.name.startswith("glVertex") and "Pointer" not in s.call.name and s.ask  # ask: outside glBegin
@@ -330,7 +345,15 @@ EMPTY_LEVEL_INTERNAL_FORMAT = Rule(
     "an empty texture level's GL_TEXTURE_INTERNAL_FORMAT is 1 (GL 2.1 table 6.20); Mesa answers GL_RGBA (GL 3.0)",
     "README Known limits; GL 2.1 table 6.20", _empty_level_format)
 def _booleans(mismatch, evidence) -> bool:
-    """A GLboolean given as 2 (glDepthMask(2)): GL reads booleans back as 1 (GL 2.1 6.1.2); Mesa keeps the byte."""
+    """A GLboolean given as 2 (glDepthMask(2)): GL reads booleans back as 1 (GL 2.1 6.1.2); Mesa keeps the byte,
+    and for glEdgeFlag keeps it as a float that reads back as false (measured: glEdgeFlag(2), glGet* -> 0),
+    which also decides whether Mesa draws the edges in GL_LINE/GL_POINT polygon mode."""
+    odd_edge_flag = any(a not in (0, 1) for s in evidence.steps if s.call.name == "glEdgeFlag" for a in s.call.args)
+    if odd_edge_flag and mismatch.kind == "image":
+        return any(int(s.call.args[1]) != C.GL_FILL for s in _steps_named(evidence, "glPolygonMode"))
+    if (odd_edge_flag and mismatch.kind in ("state", "result") and mismatch.call is not None and mismatch.call.args
+            and isinstance(mismatch.call.args[0], int) and int(mismatch.call.args[0]) == C.GL_EDGE_FLAG):
+        return True
     if mismatch.kind not in ("state", "result"):
         return False
     g = np.asarray(mismatch.glfixed, dtype=np.float64).reshape(-1)
@@ -341,7 +364,8 @@ def _booleans(mismatch, evidence) -> bool:
 
 _BOOLEAN_COMMANDS = {"glDepthMask", "glColorMask", "glEdgeFlag"}
 BOOLEANS_READ_AS_ONE = Rule(
-    "a GLboolean other than 0 or 1 reads back as 1 (GL 2.1 section 6.1.2); Mesa keeps the byte it was given",
+    "a GLboolean other than 0 or 1 reads back as 1 (GL 2.1 section 6.1.2); Mesa keeps the byte it was given "
+    "(an edge flag of 2 reads back, and draws, as false)",
     "README Known limits; GL 2.1 section 6.1.2", _booleans)
 def _material_in_begin(mismatch, evidence) -> bool:
     if mismatch.kind != "image":
@@ -431,6 +455,105 @@ NEGATIVE_STRIDE_KEPT = Rule(
     "Mesa 22.3.6 bug: gl*Pointer with a negative stride records GL_INVALID_VALUE but keeps the new size, "
     "type and stride (GL 2.1 2.5: an erring command changes nothing)", "README Known limits (measured)",
     _negative_stride_kept)
+
+
+def _list_begin_inside_begin(mismatch, evidence) -> bool:
+    """Mesa 22.3.6 (measured): glCallList between glBegin and glEnd of a list that holds a glBegin records no
+    error; GL 2.1 section 2.6.3 makes that glBegin GL_INVALID_OPERATION, as glfixed records."""
+    call = mismatch.call
+    if not (mismatch.kind == "error" and call is not None and call.name in ("glCallList", "glCallLists")
+            and mismatch.glfixed == C.GL_INVALID_OPERATION and mismatch.mesa == C.GL_NO_ERROR):
+        return False
+    inside, compiling, listed = False, None, set()
+    for step in evidence.steps[: mismatch.index]:
+        name = step.call.name
+        if name == "glNewList" and step.glfixed.error == 0:
+            compiling = int(step.call.args[0])
+        elif name == "glEndList":
+            compiling = None
+        elif compiling is not None:
+            if name == "glBegin":
+                listed.add(compiling)
+            continue
+        elif name == "glBegin":
+            inside = True
+        elif name == "glEnd":
+            inside = False
+    return inside and bool(listed)
+
+
+LIST_BEGIN_INSIDE_BEGIN = Rule(
+    "Mesa 22.3.6 bug: a list holding glBegin, called between glBegin and glEnd, records no GL_INVALID_OPERATION",
+    "README Known limits (measured); GL 2.1 section 2.6.3", _list_begin_inside_begin)
+
+
+_UNIT_NAMES = set(range(C.GL_TEXTURE0, C.GL_TEXTURE0 + 8))
+
+
+def _active_unit_beyond_eight(mismatch, evidence) -> bool:
+    call = mismatch.call
+    return (mismatch.kind == "error" and call is not None and call.name in ("glActiveTexture", "glClientActiveTexture")
+            and C.GL_TEXTURE0 + 8 <= int(call.args[0]) < C.GL_TEXTURE0 + 192
+            and mismatch.glfixed == C.GL_INVALID_ENUM and mismatch.mesa == C.GL_NO_ERROR)
+
+
+def _multitexcoord_not_a_unit(mismatch, evidence) -> bool:
+    """glMultiTexCoord of a target that is no texture unit: GL 2.1 defines no error and no result for it;
+    glfixed ignores it, Mesa 22.3.6 writes unit (target & 7) (measured)."""
+    odd = any(s.call.name.startswith("glMultiTexCoord") and int(s.call.args[0]) not in _UNIT_NAMES
+              for s in evidence.steps)
+    if not odd:
+        return False
+    if mismatch.kind == "image":
+        return True
+    return (mismatch.kind in ("state", "result") and mismatch.call is not None and bool(mismatch.call.args)
+            and isinstance(mismatch.call.args[0], int) and int(mismatch.call.args[0]) == C.GL_CURRENT_TEXTURE_COORDS)
+
+
+ACTIVE_UNIT_BEYOND_EIGHT = Rule(
+    "glActiveTexture/glClientActiveTexture take GL_TEXTURE0 .. GL_TEXTURE7 (GL_MAX_TEXTURE_UNITS); Mesa "
+    "accepts up to GL_TEXTURE0 + 191", "README Known limits", _active_unit_beyond_eight)
+MULTITEXCOORD_NOT_A_UNIT = Rule(
+    "glMultiTexCoord of a target that is no texture unit is undefined (GL 2.1 lists no error); glfixed "
+    "ignores it, Mesa writes unit target & 7", "README Known limits (measured)", _multitexcoord_not_a_unit)
+
+
+def _stippled_unfilled(mismatch, evidence) -> bool:
+    """Mesa 22.3.6 (measured): with GL_POLYGON_STIPPLE on, polygons drawn in GL_POINT mode are stippled
+    too (their vertex points vanish under the pattern's zeros); the glPolygonMode page says
+    polygon rasterization attributes other than the mode have no effect there, as in glfixed."""
+    return mismatch.kind == "image" and any(
+        s.polygon_stipple is not None and C.GL_POINT in (s.polygon_mode_front, s.polygon_mode_back)
+        for s in _draw_states(evidence))
+
+
+STIPPLED_UNFILLED_POLYGONS = Rule(
+    "Mesa 22.3.6 bug: the polygon stipple also masks polygons drawn in GL_POINT mode (the "
+    "glPolygonMode page: only the mode applies there)", "README Known limits (measured)", _stippled_unfilled)
+
+
+def _material_kept_until_color(mismatch, evidence) -> bool:
+    """Mesa 22.3.6 (measured): after a glMaterial of a property with no draw before glEnable(GL_COLOR_MATERIAL),
+    it keeps the glMaterial value until the next glColor that changes the colour; GL 2.1 section 2.14.3 has
+    the tracked properties follow the current colour at once, as glfixed copies it."""
+    material_then_enable, material = False, False
+    for step in evidence.steps[: mismatch.index]:
+        if step.call.name.startswith("glMaterial"):
+            material = True
+        elif step.call.name == "glEnable" and step.call.args and step.call.args[0] == C.GL_COLOR_MATERIAL:
+            material_then_enable |= material
+    if not material_then_enable:
+        return False
+    if mismatch.kind == "image":
+        return True
+    call = mismatch.call
+    return mismatch.kind in ("state", "result") and call is not None and call.name.startswith("glGetMaterial")
+
+
+MATERIAL_KEPT_UNTIL_COLOR = Rule(
+    "Mesa 22.3.6: a glMaterial value before glEnable(GL_COLOR_MATERIAL) stays until the next glColor that "
+    "changes the colour; glfixed tracks the current colour at once (GL 2.1 section 2.14.3)",
+    "README Known limits (measured)", _material_kept_until_color)
 
 
 INTEGER_QUERIES_ROUND = Rule(
@@ -526,10 +649,10 @@ def _loop_format_grows(mismatch, evidence) -> bool:
 _ATTRIBUTE_CALLS = ("glColor", "glNormal", "glTexCoord", "glMaterial")
 
 
-def _texcoord_calls(evidence) -> list[tuple[int, list[float]]]:
-    """(components, values) of each glTexCoord the sequence ran, in order."""
+def _texcoord_calls(evidence, upto: int | None = None) -> list[tuple[int, list[float]]]:
+    """(components, values) of each glTexCoord the sequence ran (before step ``upto``), in order."""
     calls = []
-    for step in evidence.steps:
+    for step in evidence.steps[:upto]:
         name = step.call.name
         if name.startswith("glTexCoord") and name[10:11].isdigit() and step.glfixed.raised is None:
             values = np.asarray(step.call.args[0] if name.endswith("v") else step.call.args, np.float32)
@@ -541,7 +664,7 @@ def _stale_texcoords(mismatch, evidence) -> bool:
     """Mesa 22.3.6 (measured): after a primitive with texture coordinates of more components, a glTexCoord
     with fewer can keep the earlier components instead of GL's (0, 0, 1): glBegin; glTexCoord4f(.1, .2, .3,
     .4); glVertex2f; glEnd; glTexCoord1f(.25), twice, reads (.25, .2, .3, .4) the second time."""
-    calls = _texcoord_calls(evidence)
+    calls = _texcoord_calls(evidence, mismatch.index if mismatch.kind in ("state", "result") else None)
     if not calls:
         return False
     held: list[set[float]] = [{0.0}, {0.0}, {0.0}, {1.0}]  # the values each component has had
@@ -650,7 +773,9 @@ RULES: tuple[Rule, ...] = (
     SCALAR_FORM_VECTOR_PNAME, INTEGER_QUERIES_ROUND, EMPTY_LEVEL_INTERNAL_FORMAT, BOOLEANS_READ_AS_ONE,
     RECORDED_WITHOUT_EFFECT, MATERIAL_IN_BEGIN, EMULATED_WRAP, COMPILE_AND_EXECUTE_BEGIN_END, ARRAYS_WITHOUT_VERTEX_ARRAY,
     SATURATE_DESTINATION, LISTED_INDEX_TYPE, LINE_LOOP_FORMAT_GROWTH, STALE_TEXCOORDS,
-    COMPRESSED_FORMATS, LISTED_INTEGER_BORDER, NEGATIVE_STRIDE_KEPT,
+    COMPRESSED_FORMATS, LISTED_INTEGER_BORDER, NEGATIVE_STRIDE_KEPT, LIST_BEGIN_INSIDE_BEGIN,
+    ACTIVE_UNIT_BEYOND_EIGHT, MULTITEXCOORD_NOT_A_UNIT, STIPPLED_UNFILLED_POLYGONS,
+    MATERIAL_KEPT_UNTIL_COLOR,
 )
 
 

@@ -18,6 +18,7 @@ from __future__ import annotations
 from hypothesis import strategies as st
 
 from fuzz.families import _FACTORS, _FUNCS, FAMILIES, MODES as _MODES, PIXEL_BYTES
+from fuzz.families_fragment import STIPPLE_BYTES
 from fuzz.model import Call, Command, Data
 from fuzz.values import E, arg, enum_arg, enums, pick, real
 
@@ -151,6 +152,42 @@ def _fragment_state(draw) -> list[Call]:
 
 
 @st.composite
+def _masks_and_clips(draw) -> list[Call]:
+    """Valid set-ups of the per-fragment tests and the geometry state main gained (scissor,
+    stencil, colour mask, logic op, clip planes, stipples, polygon offset and modes), so that
+    the probe drawn after the dump shows them."""
+    box = st.tuples(st.integers(0, 20), st.integers(0, 14), st.integers(1, 20), st.integers(1, 16))
+    stencil_op = enums("GL_KEEP", "GL_ZERO", "GL_REPLACE", "GL_INCR", "GL_DECR", "GL_INVERT", "GL_INCR_WRAP",
+                       "GL_DECR_WRAP")
+    options = [
+        box.map(lambda b: [Call("glEnable", (E("GL_SCISSOR_TEST"),)), Call("glScissor", b)]),
+        st.tuples(st.integers(0, 255), enums(*_FUNCS), st.integers(0, 255), st.integers(0, 255), stencil_op,
+                  stencil_op, stencil_op).map(lambda t: [
+            Call("glClearStencil", (t[0],)),
+            Call("glClear", (E("GL_STENCIL_BUFFER_BIT"),)), Call("glEnable", (E("GL_STENCIL_TEST"),)),
+            Call("glStencilFunc", t[1:4]), Call("glStencilOp", t[4:7])]),
+        st.tuples(*[st.sampled_from([E("GL_FALSE"), E("GL_TRUE")])] * 4).map(lambda m: [Call("glColorMask", m)]),
+        enums("GL_XOR", "GL_INVERT", "GL_AND", "GL_OR_REVERSE", "GL_COPY_INVERTED").map(lambda op: [
+            Call("glEnable", (E("GL_COLOR_LOGIC_OP"),)), Call("glLogicOp", (op,))]),
+        st.tuples(enums("GL_CLIP_PLANE0", "GL_CLIP_PLANE3"), st.tuples(real(-1, 1), real(-1, 1), real(-1, 1),
+                                                                      real(-0.5, 0.5))).map(lambda t: [
+            Call("glClipPlane", t), Call("glEnable", (t[0],))]),
+        st.integers(0, 2**16).map(lambda seed: [
+            Call("glPolygonStipple", (Data("uint8", (STIPPLE_BYTES,), seed, 0.0, 255.0),)),
+            Call("glEnable", (E("GL_POLYGON_STIPPLE"),))]),
+        st.tuples(st.integers(1, 3), st.integers(1, 0xFFFF)).map(lambda t: [
+            Call("glLineStipple", t), Call("glEnable", (E("GL_LINE_STIPPLE"),)),
+            Call("glPolygonMode", (E("GL_FRONT_AND_BACK"), E("GL_LINE")))]),
+        st.tuples(enums("GL_FRONT", "GL_BACK"), enums("GL_POINT", "GL_LINE")).map(lambda t: [
+            Call("glPolygonMode", t)]),
+        st.tuples(real(-2, 2), real(-4, 4)).map(lambda t: [
+            Call("glEnable", (E("GL_DEPTH_TEST"),)), Call("glEnable", (E("GL_POLYGON_OFFSET_FILL"),)),
+            Call("glPolygonOffset", t)]),
+    ]
+    return [c for group in draw(st.lists(pick(*options), min_size=1, max_size=3)) for c in group]
+
+
+@st.composite
 def _list_begin_block(draw) -> list[Call]:
     """A glBegin/glEnd for a display list body, its vertex format fixed before the first vertex.
 
@@ -181,11 +218,13 @@ def sequences(max_items: int = 16) -> st.SearchStrategy[list[Call]]:
     # corrupts its heap compiling one before a primitive with more attributes (measured: glVertex3sv,
     # then glBegin(GL_POINTS), glColor4f, glNormal3f, glTexCoord2f, glVertex3f ..., glEndList aborts)
     vertices = {c.name for c in _commands(lambda c: c.name.startswith("glVertex") and "Pointer" not in c.name)}
-    unlisted = _family_choice(_BLOCK_ONLY | _LIST_CALLS | vertices)
+    # nor glBitmap: Mesa 22.3.6 unpacks it while compiling and crashes on a negative height (measured:
+    # glNewList(2, GL_COMPILE); ...; glBitmap(6, -1, ...) segfaults in Mesa)
+    unlisted = _family_choice(_BLOCK_ONLY | _LIST_CALLS | vertices | {"glBitmap"})
     begin = _begin_block(single, with_lists=True)
     item = pick(
         single.map(lambda c: [c]), single.map(lambda c: [c]), single.map(lambda c: [c]),
-        single.map(lambda c: [c]), begin, begin, _lighting(), _texturing(), _fragment_state(),
+        single.map(lambda c: [c]), begin, begin, _lighting(), _texturing(), _fragment_state(), _masks_and_clips(),
         _list_block(unlisted, _list_begin_block()),
         st.sampled_from([[Call("glEnd")], [Call("glEndList")], [Call("glBegin", (E("GL_POINTS"),))]]),
     )
