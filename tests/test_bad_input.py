@@ -105,3 +105,18 @@ def test_non_contiguous_and_odd_dtypes_are_read_by_value(ctx):
     glLightfv(GL_LIGHT0, GL_DIFFUSE, np.arange(8, dtype=np.float32)[::2] / 8)
     assert glGetError() == GL_NO_ERROR
     assert list(glGetLightfv(GL_LIGHT0, GL_DIFFUSE)) == [0.0, 0.25, 0.5, 0.75]
+
+
+def test_what_the_full_sweep_found(ctx):
+    # make stress's every-argument sweep: a bad second value left the first one stored, and
+    # absurd buffer sizes were allocated before anything was checked
+    glLineStipple(3, 0x00FF)
+    with pytest.raises(ValueError):
+        glLineStipple(5, "pattern")
+    assert glGetIntegerv(GL_LINE_STIPPLE_REPEAT) == 3 and glGetIntegerv(GL_LINE_STIPPLE_PATTERN) == 0x00FF
+    assert glSelectBuffer(2**31) is None and glGetError() == GL_OUT_OF_MEMORY
+    assert glFeedbackBuffer(2**31, GL_3D) is None and glGetError() == GL_OUT_OF_MEMORY
+    from glfixed.glu import gluCheckExtension
+
+    with pytest.raises(TypeError):
+        gluCheckExtension(2**31, 2**31)

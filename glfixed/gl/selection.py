@@ -20,6 +20,7 @@ import numpy as np
 from glfixed.constants import *  # noqa: F403
 from glfixed.errors import GLError
 from glfixed.gl._current import gl_command, outside_begin_end, tracker
+from glfixed.tracker.textures import check_allocation
 
 __all__ = [
     "glRenderMode", "glSelectBuffer", "glFeedbackBuffer", "glInitNames", "glPushName", "glPopName",
@@ -121,6 +122,7 @@ def parse_feedback(buffer, count: int, feedback_type: int) -> list[tuple]:
 def glSelectBuffer(size: int, buffer=None):
     """The buffer hit records are written to (a new uint32 array of ``size`` when none is given)."""
     if buffer is None:
+        check_allocation(int(size) * 4, f"a selection buffer of {size} names")
         buffer = np.zeros(max(int(size), 0), np.uint32)
     tracker().render_modes.select_buffer_set(int(size), buffer)
     return buffer
@@ -130,6 +132,7 @@ def glSelectBuffer(size: int, buffer=None):
 def glFeedbackBuffer(size: int, type: int, buffer=None):  # noqa: A002 (GL's name)
     """The buffer feedback is written to, and what each vertex reports (GL_2D ... GL_4D_COLOR_TEXTURE)."""
     if buffer is None:
+        check_allocation(int(size) * 4, f"a feedback buffer of {size} values")
         buffer = np.zeros(max(int(size), 0), np.float32)
     tracker().render_modes.feedback_buffer_set(int(size), int(type), buffer)
     return buffer

@@ -73,6 +73,9 @@ def gluGetString(name: int) -> bytes | None:
 
 def gluCheckExtension(extName: bytes | str, extString: bytes | str) -> bool:  # noqa: N803
     """Whether ``extName`` is one of the space-separated words of ``extString``."""
+    if not isinstance(extName, (str, bytes, bytearray, memoryview)) or not isinstance(
+            extString, (str, bytes, bytearray, memoryview, type(None))):
+        raise TypeError("gluCheckExtension takes two strings (bytes or str)")
     name = extName.encode() if isinstance(extName, str) else bytes(extName)
     words = (extString.encode() if isinstance(extString, str) else bytes(extString or b"")).split(b" ")
     return bool(name) and name in words

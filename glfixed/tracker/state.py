@@ -242,8 +242,9 @@ class Tracker(FragmentOps):
         """glLineStipple: the factor is clamped to [1, 256], the pattern kept to 16 bits (a GLushort)."""
         self.check_outside_begin_end("glLineStipple")
         low, high = defaults.LINE_STIPPLE_REPEAT_RANGE
-        self.raster[GL_LINE_STIPPLE_REPEAT] = min(max(int(factor), low), high)
-        self.raster[GL_LINE_STIPPLE_PATTERN] = int(pattern) & 0xFFFF
+        factor, pattern = int(factor), int(pattern)  # both converted before either is stored
+        self.raster[GL_LINE_STIPPLE_REPEAT] = min(max(factor, low), high)
+        self.raster[GL_LINE_STIPPLE_PATTERN] = pattern & 0xFFFF
         self.changed()
 
     def polygon_stipple_rows(self, mask) -> tuple[int, ...]:
