@@ -18,7 +18,12 @@ OLDEST_VENV := .venv-oldest
 # imgui-bundle integration, and the 3.0 that has it needs Pillow 10): every other oracle is required
 OLDEST_REQUIRE ?= egl,osmesa,cpu,legacy,glu,glut,xvfb,window,xtest
 
-.PHONY: setup system-deps demo test test-oldest bench clean
+# make fuzz: the open-ended state fuzzer (tests/fuzz); FUZZ_SEED replays a batch it printed
+FUZZ_SECONDS ?= 600
+FUZZ_EXAMPLES ?= 300
+FUZZ_SEED ?=
+
+.PHONY: setup system-deps demo test test-oldest bench clean fuzz stress
 
 setup: system-deps $(STAMP)
 
@@ -73,6 +78,15 @@ bench: setup
 	$(PYTHON) -m glfixed.cli.bench
 	$(PYTHON) -m glfixed.cli.bench_render
 	$(PYTHON) -m glfixed.cli.bench_viewer
+
+# glfixed against Mesa, call by call, until FUZZ_SECONDS have passed; mismatches go to out/fuzz/
+fuzz: setup
+	PYTHONPATH=tests $(PYTHON) -m fuzz --seconds $(FUZZ_SECONDS) --examples $(FUZZ_EXAMPLES) \
+	  $(if $(FUZZ_SEED),--seed $(FUZZ_SEED)) --out out/fuzz
+
+# the long runs behind the stress tests (1,000 context cycles per backend, the crash fuzz at length)
+stress: setup
+	GLFIXED_STRESS=full GLFIXED_REQUIRE=$(GLFIXED_REQUIRE) $(PYTHON) -m pytest -q tests/test_stress.py tests/test_bad_input.py
 
 clean:
 	rm -rf out build dist *.egg-info .pytest_cache

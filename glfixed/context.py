@@ -112,13 +112,10 @@ class Context:
         return np.ascontiguousarray(self.read_color(buffer)[::-1])
 
     def save(self, path: str | Path, buffer: int | None = None) -> Path:
-        """Write a colour buffer to a PNG (or any format Pillow knows by the suffix)."""
-        from PIL import Image
+        """Write a colour buffer to a PNG (or any format Pillow knows by the suffix), atomically."""
+        from glfixed.image import save_image
 
-        path = Path(path)
-        path.parent.mkdir(parents=True, exist_ok=True)
-        Image.fromarray(self.image(buffer), "RGBA").save(path)
-        return path
+        return save_image(self.image(buffer), path, "RGBA")
 
     def resize(self, width: int, height: int) -> None:
         self.flush()
@@ -144,7 +141,15 @@ class Context:
 def create_backend(width: int, height: int, backend: str = "auto",
                    config: FramebufferConfig | None = None) -> tuple[Backend, str]:
     """Make the backend called ``backend`` (see :data:`BACKENDS`) and its framebuffer
-    with the buffers ``config`` names (default: :class:`FramebufferConfig`'s)."""
+    with the buffers ``config`` names (default: :class:`FramebufferConfig`'s).
+
+    Raises ValueError, before allocating anything, for a size beyond GL_MAX_VIEWPORT_DIMS.
+    """
+    from glfixed.tracker.defaults import MAX_VIEWPORT_DIMS
+
+    if not 0 < int(width) <= MAX_VIEWPORT_DIMS[0] or not 0 < int(height) <= MAX_VIEWPORT_DIMS[1]:
+        raise ValueError(f"framebuffer size {width}x{height} is outside 1..{MAX_VIEWPORT_DIMS[0]} x "
+                         f"1..{MAX_VIEWPORT_DIMS[1]} (GL_MAX_VIEWPORT_DIMS)")
     config = config if config is not None else FramebufferConfig()
     if backend == "cpu":
         from glfixed.backends.cpu import CpuBackend

@@ -28,6 +28,7 @@ from glfixed.backends.gpu_accum import AccumBuffer
 from glfixed.backends.gpu_framebuffer import GpuFramebuffer, both_buffers
 from glfixed.backends.gpu_primitives import PrimitiveStage, needs_primitive_stage
 from glfixed.backends.shader_source import build_source
+from glfixed.contexts.headless import enter, give_back
 from glfixed.frame import (
     LINES, POINTS, TRIANGLES, Accum, Clear, CopyPixels, Draw, Frame, FramebufferConfig, LightState, MaterialState,
     PixelRect, RenderState, SwapBuffers, TextureState,
@@ -257,8 +258,10 @@ def normal_matrix(modelview: np.ndarray, rescale: bool, normalize: bool) -> np.n
            (c * h - b * i, a * i - c * g, b * g - a * h),
            (b * f - c * e, c * d - a * f, a * e - b * d))
     det = a * cof[0][0] + b * cof[0][1] + c * cof[0][2]
-    if det == 0.0:
-        nm = np.linalg.pinv(np.array(((a, b, c), (d, e, f), (g, h, i)))).T
+    if not all(math.isfinite(x) for x in (a, b, c, d, e, f, g, h, i)):
+        nm = np.full((3, 3), np.nan)  # unspecified results (GL 2.1 2.1.1)
+    elif det == 0.0:  # singular: GL 2.1 2.11.3 has no inverse; Mesa uses the identity
+        nm = np.eye(3)
     else:
         nm = np.array(cof) / det
     if rescale and not normalize:
@@ -277,10 +280,11 @@ def normal_matrices(modelviews: np.ndarray, rescale: bool, normalize: bool) -> n
                     c * h - b * i, a * i - c * g, b * g - a * h,
                     b * f - c * e, c * d - a * f, a * e - b * d], axis=1).reshape(-1, 3, 3)
     det = a * cof[:, 0, 0] + b * cof[:, 0, 1] + c * cof[:, 0, 2]
-    singular = det == 0.0
+    finite = np.isfinite(m).all(axis=(1, 2))
+    singular = (det == 0.0) & finite
     nm = cof / np.where(singular, 1.0, det)[:, None, None]
-    for k in np.flatnonzero(singular):
-        nm[k] = np.linalg.pinv(m[k]).T
+    nm[singular] = np.eye(3)  # as normal_matrix: Mesa's identity for a singular modelview
+    nm[~finite] = np.nan  # unspecified results (GL 2.1 2.1.1)
     if rescale and not normalize:
         length = np.sqrt(nm[:, 0, 2] * nm[:, 0, 2] + nm[:, 1, 2] * nm[:, 1, 2] + nm[:, 2, 2] * nm[:, 2, 2])
         nm = np.where((length > 0)[:, None, None], nm / np.where(length > 0, length, 1.0)[:, None, None], nm)
@@ -391,7 +395,7 @@ def _in_context(method):
 
     @functools.wraps(method)
     def wrapper(self, *args, **kwargs):
-        self.ctx.__enter__()
+        enter(self.ctx)
         return method(self, *args, **kwargs)
 
     return wrapper
@@ -972,7 +976,4 @@ class GpuBackend:
             self._stream = None
         self._release_fbo()
         if self.owns_context:
-            loader = getattr(self.ctx, "_glfixed_loader", None)
-            self.ctx.release()
-            if loader is not None:
-                loader.release()
+            give_back(self.ctx)

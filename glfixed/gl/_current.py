@@ -1,8 +1,9 @@
-"""The current context, as GL has one, and GL's error rule for commands."""
+"""The current context, as GL has one (one per thread), and GL's error rule for commands."""
 
 from __future__ import annotations
 
 import functools
+import threading
 from collections.abc import Callable
 from typing import TYPE_CHECKING, TypeVar
 
@@ -12,30 +13,46 @@ if TYPE_CHECKING:
     from glfixed.context import Context
     from glfixed.tracker.state import Tracker
 
-_current: Context | None = None
+class _PerThread(threading.local):
+    """The current context is per thread, as GL's is (GL 2.1 section 2.1)."""
+
+    context: Context | None = None
+
+
+_local = _PerThread()
 
 F = TypeVar("F", bound=Callable)
 
 
 def make_current(context: Context | None) -> None:
-    global _current
-    _current = context
+    """Make ``context`` current in the calling thread (None: no context)."""
+    _local.context = context
+
+
+def __getattr__(name: str):
+    if name == "_current":  # the calling thread's current context (read-only, for existing callers)
+        return _local.context
+    raise AttributeError(name)
 
 
 def current_context() -> Context:
-    if _current is None:
+    context = _local.context
+    if context is None:
         raise NoCurrentContextError()
-    return _current
+    return context
 
 
 def tracker() -> Tracker:
-    if _current is None:
+    context = _local.context
+    if context is None:
         raise NoCurrentContextError()
-    return _current.tracker
+    return context.tracker
 
 
-#: commands GL runs at once even while a display list compiles (GL 2.1 section 5.4)
+#: commands GL runs at once even while a display list compiles (GL 2.1 section 5.4;
+#: glGenerateMipmap with the framebuffer object commands, GL 3.0 section 5.4)
 NOT_COMPILED = frozenset({
+    "glGenerateMipmap",
     "glNewList", "glEndList", "glGenLists", "glDeleteLists", "glIsList", "glFinish", "glFlush",
     "glReadPixels", "glPixelStorei", "glPixelStoref", "glGetError", "glGenTextures", "glDeleteTextures",
     "glIsTexture", "glIsEnabled", "glGetString", "glEnableClientState", "glDisableClientState",
@@ -69,9 +86,10 @@ def _command(fn: F, forbidden_in_begin_end: bool) -> F:
 
     @functools.wraps(fn)
     def command(*args, **kwargs):
-        if _current is None:
+        context = _local.context
+        if context is None:
             raise NoCurrentContextError()
-        t = _current.tracker
+        t = context.tracker
         if compiled and t.lists.compiling is not None and t.lists.intercept(command, args, kwargs):
             return None
         try:

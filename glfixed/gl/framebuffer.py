@@ -9,17 +9,19 @@ from glfixed.errors import GLError
 from glfixed.gl._current import current_context, gl_command, outside_begin_end, tracker
 from glfixed.pixel_transfer import transfer_color, transfer_depth
 from glfixed.tracker.accumulation import clear_value
+from glfixed.tracker.textures import check_allocation
+from glfixed.tracker.values import clamp01
 
 
 @outside_begin_end
 def glClearColor(red: float, green: float, blue: float, alpha: float) -> None:
-    clamp = lambda v: min(max(float(v), 0.0), 1.0)  # noqa: E731 - GL clamps clear values
-    tracker().raster[GL_COLOR_CLEAR_VALUE] = (clamp(red), clamp(green), clamp(blue), clamp(alpha))
+    # GL clamps clear values (NaN to 0, as Mesa does)
+    tracker().raster[GL_COLOR_CLEAR_VALUE] = (clamp01(red), clamp01(green), clamp01(blue), clamp01(alpha))
 
 
 @outside_begin_end
 def glClearDepth(depth: float) -> None:
-    tracker().raster[GL_DEPTH_CLEAR_VALUE] = min(max(float(depth), 0.0), 1.0)
+    tracker().raster[GL_DEPTH_CLEAR_VALUE] = clamp01(depth)
 
 
 glClearDepthf = glClearDepth
@@ -71,6 +73,14 @@ _READ_FORMATS = {GL_RGBA: (0, 1, 2, 3), GL_RGB: (0, 1, 2), GL_BGRA: (2, 1, 0, 3)
 #: glReadPixels types and the numpy type each returns
 _READ_TYPES = {GL_UNSIGNED_BYTE: np.uint8, GL_BYTE: np.int8, GL_UNSIGNED_SHORT: np.uint16, GL_SHORT: np.int16,
                GL_UNSIGNED_INT: np.uint32, GL_INT: np.int32, GL_FLOAT: np.float32}
+#: the types PyOpenGL's glReadPixels makes an array for: it sets the pack state to its own
+#: (alignment 1, no row length or skips) before the call, whether GL then accepts it or not
+_PYOPENGL_READ_TYPES = frozenset({
+    *_READ_TYPES, GL_DOUBLE, GL_BITMAP, GL_UNSIGNED_BYTE_3_3_2, GL_UNSIGNED_SHORT_4_4_4_4, GL_UNSIGNED_SHORT_5_5_5_1,
+    GL_UNSIGNED_INT_8_8_8_8, GL_UNSIGNED_INT_10_10_10_2, GL_UNSIGNED_BYTE_2_3_3_REV, GL_UNSIGNED_SHORT_5_6_5,
+    GL_UNSIGNED_SHORT_5_6_5_REV, GL_UNSIGNED_SHORT_4_4_4_4_REV, GL_UNSIGNED_SHORT_1_5_5_5_REV,
+    GL_UNSIGNED_INT_8_8_8_8_REV, GL_UNSIGNED_INT_2_10_10_10_REV,
+})
 
 
 @outside_begin_end
@@ -82,35 +92,38 @@ def glReadPixels(x: int, y: int, width: int, height: int, format: int, type: int
     As PyOpenGL returns it: GL_UNSIGNED_BYTE gives tightly packed ``bytes`` (an array
     with ``outputType=None``); the other types a numpy array of shape
     (width, height[, components]) over GL's row-major memory (PyOpenGL's shape;
-    ``.reshape(height, width, -1)`` gives rows).  Like PyOpenGL, it first sets
-    GL_PACK_ALIGNMENT to 1 and the pack row length, skips, swap and LSB-first to 0.
+    ``.reshape(height, width, -1)`` gives rows).  Like PyOpenGL's wrapper, it first sets
+    GL_PACK_ALIGNMENT to 1 and the swap, LSB-first, skip-images and image-height to 0; a
+    GL_PACK_ROW_LENGTH or skip left set lays the result out as GL writes client memory
+    (then flat: PyOpenGL's own buffer would be too small for it).
     Colours come from GL_READ_BUFFER; GL_DEPTH_COMPONENT reads the depth buffer and
     GL_STENCIL_INDEX the stencil buffer (GL_INVALID_OPERATION when there is none).
     ``array`` is not filled in (glfixed always returns a new buffer).
     """
     from glfixed.gl.pixels import pyopengl_transfer_mode
 
-    pyopengl_transfer_mode()
+    t = tracker()
+    if type in _PYOPENGL_READ_TYPES:  # PyOpenGL sets these before GL sees the call (an invalid one too)
+        pyopengl_transfer_mode()
+        t.pixel_store.update({GL_PACK_ALIGNMENT: 1, GL_PACK_SKIP_IMAGES: 0, GL_PACK_IMAGE_HEIGHT: 0})
     if width < 0 or height < 0:
         raise GLError(GL_INVALID_VALUE, "glReadPixels: negative size")
     if format not in _READ_FORMATS and format not in (GL_DEPTH_COMPONENT, GL_STENCIL_INDEX):
         raise GLError(GL_INVALID_ENUM, f"glReadPixels: format {int(format):#x}")
     if type not in _READ_TYPES:
         raise GLError(GL_INVALID_ENUM, f"glReadPixels: type {int(type):#x} (packed pixel types are not supported)")
-    t = tracker()
     if (format == GL_DEPTH_COMPONENT and not t.config.depth_bits) or (format == GL_STENCIL_INDEX and not t.config.stencil_bits):
         raise GLError(GL_INVALID_OPERATION, "glReadPixels: the framebuffer has no such buffer")
     pixels = t.pixels
-    t.pixel_store.update({GL_PACK_ALIGNMENT: 1, GL_PACK_ROW_LENGTH: 0, GL_PACK_SKIP_ROWS: 0, GL_PACK_SKIP_PIXELS: 0,
-                          GL_PACK_SWAP_BYTES: 0, GL_PACK_LSB_FIRST: 0})  # what PyOpenGL's glReadPixels does
+    components = 1 if format in (GL_DEPTH_COMPONENT, GL_STENCIL_INDEX) else len(_READ_FORMATS[format])
+    check_allocation(int(width) * int(height) * components * np.dtype(_READ_TYPES[type]).itemsize,
+                     f"glReadPixels of {width}x{height}")
     context = current_context()
     x, y, width, height = int(x), int(y), int(width), int(height)
     if format == GL_STENCIL_INDEX:
         # indices are integers, not normalized (GL 2.1 section 4.3.2)
         block = _window(context.read_stencil(), x, y, width, height)[..., None].astype(_READ_TYPES[type])
-        if type == GL_UNSIGNED_BYTE and outputType is bytes:
-            return np.ascontiguousarray(block).tobytes()
-        return np.ascontiguousarray(block).reshape(width, height)
+        return _client(block, type, outputType)
     if format == GL_DEPTH_COMPONENT:
         depth = _window(context.read_depth(), x, y, width, height)
         values = transfer_depth(depth, pixels.transfer())[..., None]
@@ -120,7 +133,7 @@ def glReadPixels(x: int, y: int, width: int, height: int, format: int, type: int
         x1, y1 = min(x + width, context.width), min(y + height, context.height)
         inside = (x0, y0, x1, y1) == (x, y, x + width, y + height) and width > 0 and height > 0
         if (inside and format == GL_RGBA and type == GL_UNSIGNED_BYTE and outputType is bytes
-                and transfer.color_identity):
+                and transfer.color_identity and not _spaced()):
             return context.read_color_bytes((x, y, width, height))  # GL's own bytes, no conversion
         block = np.zeros((height, width, 4), dtype=np.uint8)  # outside the framebuffer reads as 0
         if x1 > x0 and y1 > y0:
@@ -128,12 +141,49 @@ def glReadPixels(x: int, y: int, width: int, height: int, format: int, type: int
         rgba = transfer_color(block.astype(np.float64) / 255.0, transfer)
         values = np.stack([np.minimum(rgba[..., :3].sum(axis=-1), 1.0) if c == "L" else rgba[..., c]
                            for c in _READ_FORMATS[format]], axis=-1)
-    block = _from_float(values, _READ_TYPES[type])
-    if type == GL_UNSIGNED_BYTE and outputType is bytes:
+    return _client(_from_float(values, _READ_TYPES[type]), type, outputType)
+
+
+def _spaced() -> bool:
+    """Whether GL_PACK_ROW_LENGTH or the skips (which PyOpenGL leaves as they are) space the rows out."""
+    store = tracker().pixel_store
+    return bool(store[GL_PACK_ROW_LENGTH] or store[GL_PACK_SKIP_ROWS] or store[GL_PACK_SKIP_PIXELS])
+
+
+def _client(block: np.ndarray, type_: int, output_type) -> bytes | np.ndarray:
+    """(height, width, n) client values as glReadPixels returns them: tightly packed in PyOpenGL's
+    shape, or, when the row length or skips space the rows out, the whole client memory GL writes
+    (flat; the bytes GL does not write are 0; PyOpenGL's own buffer would be too small for it)."""
+    height, width, components = block.shape
+    if _spaced():
+        memory = _laid_out(np.ascontiguousarray(block))
+        return memory.tobytes() if type_ == GL_UNSIGNED_BYTE and output_type is bytes else memory.view(block.dtype)
+    if type_ == GL_UNSIGNED_BYTE and output_type is bytes:
         return np.ascontiguousarray(block).tobytes()
-    components = block.shape[-1]
     shape = (width, height) if components == 1 else (width, height, components)
     return np.ascontiguousarray(block).reshape(shape)
+
+
+def _laid_out(block: np.ndarray) -> np.ndarray:
+    """Client memory (uint8) holding (height, width, n) values by the pack state (GL 2.1 section 4.3.2):
+    rows GL_PACK_ROW_LENGTH pixels apart (the width if 0), rounded up to GL_PACK_ALIGNMENT for
+    components smaller than it, after GL_PACK_SKIP_ROWS rows and GL_PACK_SKIP_PIXELS pixels."""
+    store = tracker().pixel_store
+    height, width, n = block.shape
+    size = block.dtype.itemsize
+    alignment = store[GL_PACK_ALIGNMENT]
+    row = (store[GL_PACK_ROW_LENGTH] or width) * n * size
+    stride = row if size >= alignment else -(-row // alignment) * alignment
+    skip_rows, skip = store[GL_PACK_SKIP_ROWS], store[GL_PACK_SKIP_PIXELS] * n * size
+    if not height or not width:
+        return np.zeros(0, np.uint8)
+    end = (skip_rows + height - 1) * stride + skip + width * n * size
+    out = np.zeros(-(-max(end, (skip_rows + height) * stride) // size) * size, dtype=np.uint8)
+    pixels = block.reshape(height, -1).view(np.uint8)
+    for r in range(height):
+        start = (skip_rows + r) * stride + skip
+        out[start : start + width * n * size] = pixels[r]
+    return out
 
 
 def _typed_read_pixels(type_: int, name: str):

@@ -6,6 +6,7 @@ import numpy as np
 
 from glfixed.constants import *  # noqa: F403
 from glfixed.gl._current import gl_command, outside_begin_end, tracker
+from glfixed.gl.conversions import mapped_to_int, rounded_to_int
 from glfixed.tracker.vertices import normalized_integers
 
 #: parameters whose integer forms map to [-1, 1] (colours); the rest convert directly
@@ -53,16 +54,16 @@ def _single_as_scalar(values: np.ndarray | None):
 
 def _to_ints(pname: int, values: np.ndarray | None) -> np.ndarray | None:
     """glGet*iv of a light or material value: colours map to the integer range (GL 2.1 section
-    6.1.2), from the single-precision value and truncated as Mesa does; the rest round."""
+    6.1.2), from the single-precision value and truncated as Mesa does; the rest round
+    (glfixed.gl.conversions)."""
     if values is None:
         return None
-    if pname in _COLOR_PARAMS:
-        mapped = np.trunc(np.asarray(values, np.float32).astype(np.float64) * (2**31 - 1))
-        return np.clip(mapped, -(2**31), 2**31 - 1).astype(np.int32)
-    return np.round(values).astype(np.int32)
+    ints = mapped_to_int(values) if pname in _COLOR_PARAMS else rounded_to_int(values)
+    return ints.astype(np.int32)
 
 
 def glGetLightiv(light: int, pname: int) -> np.ndarray | None:
+    """Colours map to the integer range; the rest round to the nearest integer (glGetLight reference page)."""
     return _to_ints(int(pname), glGetLightfv(light, pname))
 
 

@@ -4,7 +4,10 @@ from __future__ import annotations
 
 import numpy as np
 
-from glfixed.constants import GL_INVALID_ENUM, GL_UNSIGNED_BYTE, GL_UNSIGNED_INT, GL_UNSIGNED_SHORT, GL_INT, GL_BYTE, GL_SHORT
+from glfixed.constants import (
+    GL_2_BYTES, GL_3_BYTES, GL_4_BYTES, GL_BYTE, GL_FLOAT, GL_INT, GL_INVALID_ENUM, GL_INVALID_VALUE, GL_SHORT,
+    GL_UNSIGNED_BYTE, GL_UNSIGNED_INT, GL_UNSIGNED_SHORT,
+)
 from glfixed.errors import GLError
 from glfixed.gl._current import gl_command, outside_begin_end, tracker
 from glfixed.tracker.display_lists import MAX_LIST_NESTING
@@ -14,7 +17,9 @@ __all__ = [
     "glGenLists", "glDeleteLists", "glIsList", "glListBase",
 ]
 
-_NAME_TYPES = {GL_BYTE: np.int8, GL_UNSIGNED_BYTE: np.uint8, GL_SHORT: np.int16,
+#: glCallLists' name types (GL 2.1 section 5.4): the integer and float ones, and bytes per name
+_BYTE_NAMES = {GL_2_BYTES: 2, GL_3_BYTES: 3, GL_4_BYTES: 4}
+_NAME_TYPES = {GL_FLOAT: np.float32, GL_BYTE: np.int8, GL_UNSIGNED_BYTE: np.uint8, GL_SHORT: np.int16,
                GL_UNSIGNED_SHORT: np.uint16, GL_INT: np.int32, GL_UNSIGNED_INT: np.uint32}
 
 
@@ -45,7 +50,7 @@ def glEndList() -> None:
     tracker().lists.end()
 
 
-@gl_command
+@outside_begin_end
 def glListBase(base: int) -> None:
     tracker().lists.base = int(base)
 
@@ -64,7 +69,13 @@ def _run(name: int) -> None:
 
 @gl_command
 def glCallList(list: int) -> None:  # noqa: A002
-    """Run the commands of list ``list``, each with the state current now."""
+    """Run the commands of list ``list``, each with the state current now.
+
+    List 0 is GL_INVALID_VALUE (GL 3.x's rule, which Mesa applies; GL 2.1 is silent),
+    except from inside a list being replayed, where Mesa skips it silently.
+    """
+    if int(list) == 0 and tracker().lists.depth == 0:
+        raise GLError(GL_INVALID_VALUE, "glCallList(0): list 0 does not exist")
     _run(int(list))
 
 
@@ -78,12 +89,22 @@ def glCallLists(n, type: int | None = None, lists=None) -> None:  # noqa: A002
         lists = n
         type = GL_UNSIGNED_BYTE if isinstance(lists, (bytes, bytearray)) else GL_UNSIGNED_INT
         n = len(lists) if isinstance(lists, (bytes, bytearray)) else np.asarray(lists).size
-    if type not in _NAME_TYPES:
+    if type not in _NAME_TYPES and type not in _BYTE_NAMES:  # before n, in Mesa's order
         raise GLError(GL_INVALID_ENUM, f"glCallLists: type {int(type):#x}")
-    if isinstance(lists, (bytes, bytearray)):
+    if int(n) < 0:
+        raise GLError(GL_INVALID_VALUE, f"glCallLists: n = {int(n)} is negative")
+    if type in _BYTE_NAMES:  # GL_2_BYTES ... GL_4_BYTES: big-endian unsigned bytes per name
+        width = _BYTE_NAMES[type]
+        raw = np.frombuffer(bytes(lists), np.uint8) if isinstance(lists, (bytes, bytearray)) else \
+            np.asarray(lists).reshape(-1).astype(np.uint8)
+        groups = raw[: len(raw) // width * width].reshape(-1, width).astype(np.int64)
+        names = groups @ (256 ** np.arange(width - 1, -1, -1))
+    elif isinstance(lists, (bytes, bytearray)):
         names = np.frombuffer(bytes(lists), dtype=_NAME_TYPES[type])
     else:
         names = np.asarray(lists).reshape(-1).astype(_NAME_TYPES[type])
+    if type == GL_FLOAT:
+        names = np.trunc(np.nan_to_num(names)).astype(np.int64)  # float names truncate, as C converts them
     base = tracker().lists.base
     for name in names[: int(n)]:
         _run(base + int(name))

@@ -86,7 +86,10 @@ def _fog_coord(c) -> None:
 
 
 def _fog_coordv(v) -> None:
-    _fog_coord(np.asarray(v, dtype=np.float64).reshape(-1)[0])
+    values = np.asarray(v, dtype=np.float64).reshape(-1)
+    if not values.size:
+        raise TypeError("glFogCoord*v takes a sequence of one value, not an empty one")
+    _fog_coord(values[0])
 
 
 _exports: dict[str, object] = {}

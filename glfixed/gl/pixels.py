@@ -26,6 +26,7 @@ from glfixed.constants import *  # noqa: F403
 from glfixed.errors import GLError
 from glfixed.gl import framebuffer
 from glfixed.gl._current import current_context, outside_begin_end, tracker
+from glfixed.tracker import defaults
 from glfixed.tracker.texture_objects import CUBE_FACES
 
 #: client component types of pixel reads: numpy dtype, and bits for integer types
@@ -134,6 +135,8 @@ def _framebuffer_block(x: int, y: int, width: int, height: int) -> np.ndarray:
     """(height, width, 4) uint8 of the colour buffer at (x, y), row 0 at the bottom; outside 0."""
     if width < 0 or height < 0:
         raise GLError(GL_INVALID_VALUE, "negative copy size")
+    if max(width, height) > defaults.MAX_TEXTURE_SIZE:  # no texture holds it: refused before reading
+        raise GLError(GL_INVALID_VALUE, f"a {width}x{height} copy is larger than any texture")
     return framebuffer._window(current_context().read_color(), int(x), int(y), int(width), int(height))
 
 
@@ -196,15 +199,23 @@ def _typed_get_tex_image(name: str, default_type: int):
     return get
 
 
-def _image_array(pixels, gl_type: int) -> np.ndarray:
-    return np.ascontiguousarray(pixels, dtype=_IMAGE_DTYPES[gl_type])
+def _image_array(pixels, gl_type: int, dims: int) -> np.ndarray:
+    """The pixels as an array whose first ``dims`` axes give the image's size (TypeError otherwise)."""
+    try:
+        a = np.ascontiguousarray(pixels, dtype=_IMAGE_DTYPES[gl_type])
+    except (TypeError, ValueError) as error:
+        raise TypeError(f"the pixels must be a numeric array, not {type(pixels).__name__} ({error})") from None
+    if a.ndim < dims:
+        raise TypeError(f"the pixels must be an array of at least {dims} dimensions (its shape gives the size), "
+                        f"not one of shape {a.shape}")
+    return a
 
 
 def _typed_tex_image(name: str, dims: int, gl_type: int):
     from glfixed.gl import texture
 
     def tex_image(target, level, internalformat, border, format, pixels) -> None:  # noqa: A002
-        a = _image_array(pixels, gl_type)
+        a = _image_array(pixels, gl_type, dims)
         if dims == 1:
             return texture.glTexImage1D(target, level, internalformat, a.shape[0], border, format, gl_type, a)
         if dims == 3:
@@ -221,8 +232,10 @@ def _typed_tex_sub_image(name: str, dims: int, gl_type: int):
     from glfixed.gl import texture
 
     def tex_sub_image(target, level, *args) -> None:
+        if len(args) != dims + 2:
+            raise TypeError(f"{name} takes target, level, {dims} offsets, format and pixels")
         *offsets, format, pixels = args  # noqa: A001
-        a = _image_array(pixels, gl_type)
+        a = _image_array(pixels, gl_type, dims)
         if dims == 1:
             return texture.glTexSubImage1D(target, level, offsets[0], a.shape[0], format, gl_type, a)
         if dims == 3:

@@ -40,12 +40,17 @@ glGetFloat = state.glGetFloatv
 glGetInteger = state.glGetIntegerv
 
 
+class DispatchError(TypeError, KeyError):
+    """A value count PyOpenGL's dispatch table has no entry for: a KeyError there, and a
+    TypeError (the wrong arguments) as glfixed's bad-input contract documents."""
+
+
 def glColor(*args) -> None:
     """glColor3d/glColor4d for three or four numbers, glColor3fv/glColor4fv for one sequence of 3 or 4."""
     if len(args) == 1:
         values = np.asarray(args[0], dtype=np.float32).reshape(-1)
-        if values.size not in (3, 4):
-            raise KeyError(values.size)  # PyOpenGL's dispatch table has only 3 and 4
+        if values.size not in (3, 4):  # PyOpenGL's dispatch table has only 3 and 4 (a KeyError there)
+            raise DispatchError(f"glColor takes a sequence of 3 or 4 values, not {values.size}")
         return (vertices.glColor3fv if values.size == 3 else vertices.glColor4fv)(values)
     if len(args) == 3:
         return vertices.glColor3d(*args)
@@ -57,10 +62,10 @@ def glColor(*args) -> None:
 def glVertex(*args) -> None:
     """glVertex2d/3d/4d by the number of values, given separately or as one sequence."""
     if len(args) == 1:
-        args = tuple(args[0])
+        args = tuple(np.asarray(args[0]).reshape(-1)) if isinstance(args[0], np.ndarray) else tuple(args[0])
     command = {2: vertices.glVertex2d, 3: vertices.glVertex3d, 4: vertices.glVertex4d}.get(len(args))
-    if command is None:
-        raise KeyError(len(args))  # as PyOpenGL's dispatch table does
+    if command is None:  # PyOpenGL's dispatch table has only 2, 3 and 4 (a KeyError there)
+        raise DispatchError(f"glVertex takes 2, 3 or 4 values, not {len(args)}")
     return command(*args)
 
 

@@ -8,6 +8,8 @@ current colour, normal and texture coordinates apply, and it is lit, textured, c
 
 from __future__ import annotations
 
+import numpy as np
+
 from glfixed.constants import GL_POLYGON
 from glfixed.gl._current import outside_begin_end, tracker
 
@@ -24,7 +26,10 @@ def _rect(x1, y1, x2, y2) -> None:
 def _command(name: str, vector: bool):
     def rect(*args) -> None:
         if vector:
-            (x1, y1), (x2, y2) = (tuple(args[0])[:2], tuple(args[1])[:2])
+            corners = [tuple(np.asarray(v).reshape(-1)) if isinstance(v, np.ndarray) else tuple(v) for v in args]
+            if len(corners) != 2 or any(len(c) < 2 for c in corners):
+                raise TypeError(f"{name} takes two corners, (x1, y1) and (x2, y2)")
+            (x1, y1), (x2, y2) = corners[0][:2], corners[1][:2]
         else:
             x1, y1, x2, y2 = args
         _rect(x1, y1, x2, y2)

@@ -7,6 +7,7 @@ import numpy as np
 from glfixed.constants import *  # noqa: F403
 from glfixed.errors import GLError
 from glfixed.gl._current import current_context, gl_command, outside_begin_end, tracker
+from glfixed.gl.conversions import mapped_to_int, rounded_to_int
 from glfixed.tracker import defaults
 
 
@@ -92,7 +93,10 @@ def glPixelStorei(pname: int, param: int) -> None:
     tracker().set_pixel_store(pname, int(param))
 
 
-glPixelStoref = glPixelStorei
+@gl_command
+def glPixelStoref(pname: int, param: float) -> None:
+    """The value rounded to the nearest integer (halves away from zero, as Mesa does)."""
+    tracker().set_pixel_store(pname, int(rounded_to_int(float(param))))
 
 
 @gl_command
@@ -162,20 +166,19 @@ glGetDoublev = glGetFloatv
 @outside_begin_end
 def glGetIntegerv(pname: int):
     values = np.array(_get(pname), dtype=np.float64)
-    ints = np.round(values).astype(np.int64)
     if pname in _MAPPED_TO_INTEGERS:
         # colours, normals and depths map to the full integer range (GL 2.1 section 6.1.2),
         # truncated, from the value as Mesa keeps it: single precision but the clear depth
-        if pname != GL_DEPTH_CLEAR_VALUE:
-            values = values.astype(np.float32).astype(np.float64)
-        ints = np.trunc(values * (2**31 - 1)).astype(np.int64)
+        ints = mapped_to_int(values, single_precision=pname != GL_DEPTH_CLEAR_VALUE)
+    else:
+        ints = rounded_to_int(values)  # nearest, halves away from zero, saturated
     return ints if ints.size != 1 else int(ints[0])
 
 
 _MAPPED_TO_INTEGERS = frozenset({
     GL_COLOR_CLEAR_VALUE, GL_CURRENT_COLOR, GL_LIGHT_MODEL_AMBIENT, GL_FOG_COLOR, GL_ALPHA_TEST_REF,
     GL_CURRENT_NORMAL, GL_DEPTH_RANGE, GL_DEPTH_CLEAR_VALUE, GL_CURRENT_RASTER_COLOR,
-    GL_ACCUM_CLEAR_VALUE,
+    GL_ACCUM_CLEAR_VALUE, GL_CURRENT_SECONDARY_COLOR, GL_CURRENT_RASTER_SECONDARY_COLOR,
 })
 
 
@@ -186,8 +189,16 @@ def glGetBooleanv(pname: int):
 
 
 def glGetError() -> int:
-    """Return and clear the first error recorded since the last call."""
-    return tracker().get_error()
+    """Return and clear the first error recorded since the last call.
+
+    Between glBegin and glEnd it is itself an error: it records GL_INVALID_OPERATION
+    and returns 0 (GL 2.1 section 2.5).
+    """
+    t = tracker()
+    if t.vertices.inside_begin_end:
+        t.record_error(GLError(GL_INVALID_OPERATION, "glGetError between glBegin and glEnd"))
+        return GL_NO_ERROR
+    return t.get_error()
 
 
 @outside_begin_end

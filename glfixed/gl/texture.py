@@ -19,6 +19,7 @@ import numpy as np
 from glfixed.constants import *  # noqa: F403
 from glfixed.errors import GLError
 from glfixed.gl._current import outside_begin_end, tracker
+from glfixed.gl.conversions import mapped_to_int, rounded_to_int
 from glfixed.gl.pixels import pyopengl_transfer_mode
 
 __all__ = [
@@ -33,7 +34,6 @@ __all__ = [
     "glBumpMapTextureGLFIXED", "glAreTexturesResident", "glPrioritizeTextures",
 ]
 
-_INT_MAX = 2**31 - 1
 _COLOR_PNAMES = (GL_TEXTURE_BORDER_COLOR, GL_TEXTURE_ENV_COLOR)
 
 
@@ -183,12 +183,12 @@ def _as_float(value) -> float | np.ndarray:
 
 
 def _as_int(pname: int, value) -> int | np.ndarray:
+    """GL 2.1 6.1.2: colours map linearly to the integer range, the rest round (glfixed.gl.conversions)."""
     if isinstance(value, tuple):
-        v = np.asarray(value, dtype=np.float64)
-        if pname in _COLOR_PNAMES:  # GL 2.1 6.1.2: colours map linearly to the integer range
-            return np.round(v * _INT_MAX).astype(np.int32)
-        return np.round(v).astype(np.int32)
-    return int(round(float(value)))
+        if pname in _COLOR_PNAMES:
+            return mapped_to_int(value).astype(np.int32)
+        return rounded_to_int(value).astype(np.int32)
+    return int(rounded_to_int(float(value)))
 
 
 @outside_begin_end
@@ -238,7 +238,10 @@ def glGetTexEnvfv(target: int, pname: int) -> float | np.ndarray:
 
 @outside_begin_end
 def glGetTexEnviv(target: int, pname: int) -> int | np.ndarray:
-    return _as_int(int(pname), tracker().textures.get_tex_env(target, pname))
+    value = tracker().textures.get_tex_env(target, pname)
+    if int(pname) == GL_TEXTURE_LOD_BIAS and not isinstance(value, tuple):
+        return int(np.trunc(np.float32(value)))  # Mesa truncates the bias (measured: 0.5 reads 0)
+    return _as_int(int(pname), value)
 
 
 # -- texgen -----------------------------------------------------------------------------

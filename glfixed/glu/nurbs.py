@@ -70,6 +70,7 @@ from glfixed.errors import NoCurrentContextError
 from glfixed.gl._current import tracker
 from glfixed.glu import nurbs_geometry as geometry
 from glfixed.glu import triangulate
+from glfixed.glu.objects import check_first_arguments
 from glfixed.tracker.evaluators import Evaluators, Map, bernstein
 from glfixed.transforms import from_gl
 
@@ -746,3 +747,6 @@ class _CallbackSurface:
     def line_loops(self, loops) -> None:
         for loop in loops:
             self._emit(GL_LINE_LOOP, loop[:, 0], loop[:, 1])
+
+
+check_first_arguments(globals(), GLUnurbs, "gluNewNurbsRenderer")

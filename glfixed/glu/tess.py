@@ -47,6 +47,7 @@ from glfixed.constants import (
     GLU_TESS_WINDING_ODD, GLU_TESS_WINDING_POSITIVE, GLU_TESS_WINDING_RULE,
 )
 from glfixed.glu import triangulate
+from glfixed.glu.objects import check_first_arguments
 
 __all__ = [
     "GLUtesselator", "GLUtesselatorObj", "GLUtriangulatorObj", "gluNewTess", "gluDeleteTess", "gluTessCallback",
@@ -339,3 +340,6 @@ def gluEndPolygon(tess: GLUtesselator) -> None:
     gluTessEndContour(tess)
     gluTessEndPolygon(tess)
 
+
+
+check_first_arguments(globals(), GLUtesselator, "gluNewTess")

@@ -94,13 +94,10 @@ class Renderer:
         return np.ascontiguousarray(eye_depth(window_z, projection, (0, 0, self.width, self.height))[::-1])
 
     def save(self, scene: Scene, path: str | Path) -> Path:
-        """Render ``scene`` to a PNG at ``path``."""
-        from PIL import Image
+        """Render ``scene`` to a PNG at ``path`` (written to a temporary name, then renamed)."""
+        from glfixed.image import save_image
 
-        path = Path(path)
-        path.parent.mkdir(parents=True, exist_ok=True)
-        Image.fromarray(self.render(scene), "RGBA").save(path)
-        return path
+        return save_image(self.render(scene), path, "RGBA")
 
     def release(self) -> None:
         self.context.release()
@@ -115,6 +112,8 @@ class Renderer:
     def _record(self, scene: Scene, ids: bool = False) -> None:
         """Write ``scene`` into a fresh tracker; ``ids``: the mask pass (no lights,
         no textures, each mesh glowing in its index colour on a cleared background)."""
+        if not isinstance(scene, Scene):
+            raise TypeError(f"render() takes a glfixed.Scene, not {type(scene).__name__}")
         if len(scene.lights) > defaults.MAX_LIGHTS:
             raise ValueError(f"at most {defaults.MAX_LIGHTS} lights, got {len(scene.lights)}")
         if ids and len(scene.meshes) > masks.MAX_OBJECTS:

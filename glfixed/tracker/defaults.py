@@ -21,6 +21,11 @@ MAX_VIEWPORT_DIMS = (16384, 16384)
 MAX_CLIP_PLANES = 8  # Mesa's value for a compatibility context (GL's minimum is 6)
 #: texture units (GL 1.3 multitexture): Mesa's GL_MAX_TEXTURE_UNITS on llvmpipe
 MAX_TEXTURE_UNITS = 8
+#: the most memory one command may make glfixed allocate: a command that would need more
+#: records GL_OUT_OF_MEMORY (GL 2.1 section 2.5) before allocating anything
+MAX_ALLOCATION_BYTES = 2**30
+#: GL names are 32-bit unsigned integers
+MAX_NAME = 2**32 - 1
 
 
 def light_defaults(index: int) -> dict[int, tuple[float, ...]]:
@@ -61,6 +66,9 @@ MATERIAL_DEFAULTS: dict[int, tuple[float, ...]] = {
     GL_EMISSION: (0.0, 0.0, 0.0, 1.0),
     GL_SHININESS: (0.0,),
 }
+
+#: GL_COLOR_INDEXES (colour-index lighting): kept and queryable, no effect in RGBA mode
+MATERIAL_COLOR_INDEXES = (0.0, 1.0, 1.0)
 
 MATERIAL_PARAM_SIZE = {
     GL_AMBIENT: 4,
@@ -335,9 +343,10 @@ PIXEL_TYPES = (GL_UNSIGNED_BYTE, GL_FLOAT)
 
 
 # -- hints, the depth range, pixel storage (GL 2.1 tables 6.11, 6.17, 6.33) --------------------
+FRAGMENT_SHADER_DERIVATIVE_HINT = 0x8B8B  # GL 2.0's, which Mesa's compatibility context takes
 HINT_TARGETS = (
     GL_PERSPECTIVE_CORRECTION_HINT, GL_POINT_SMOOTH_HINT, GL_LINE_SMOOTH_HINT, GL_POLYGON_SMOOTH_HINT,
-    GL_FOG_HINT, GL_TEXTURE_COMPRESSION_HINT, GL_GENERATE_MIPMAP_HINT,
+    GL_FOG_HINT, GL_TEXTURE_COMPRESSION_HINT, GL_GENERATE_MIPMAP_HINT, FRAGMENT_SHADER_DERIVATIVE_HINT,
 )
 HINT_MODES = (GL_FASTEST, GL_NICEST, GL_DONT_CARE)
 #: hints are recorded and queried; none changes glfixed's picture (nor Mesa's: tests/test_names.py)

@@ -9,8 +9,11 @@ from __future__ import annotations
 
 from collections.abc import Callable
 
-from glfixed.constants import GL_COMPILE, GL_COMPILE_AND_EXECUTE, GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE
+from glfixed.constants import (
+    GL_COMPILE, GL_COMPILE_AND_EXECUTE, GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE, GL_OUT_OF_MEMORY,
+)
 from glfixed.errors import GLError
+from glfixed.tracker import defaults
 #: GL_MAX_LIST_NESTING: glCallList deeper than this is ignored (GL's minimum, Mesa's value)
 MAX_LIST_NESTING = 64
 
@@ -22,7 +25,7 @@ class DisplayLists:
 
     def __init__(self) -> None:
         self.lists: dict[int, list[Call]] = {}
-        self._reserved: set[int] = set()  # glGenLists names not yet filled
+        self._highest = 0  # the largest name ever used: glGenLists hands out names above it, as Mesa does
         self.compiling: int | None = None  # the name glNewList opened
         self.execute = False  # GL_COMPILE_AND_EXECUTE
         self._buffer: list[Call] = []
@@ -30,24 +33,28 @@ class DisplayLists:
         self.base = 0  # glListBase
 
     def gen(self, count: int) -> int:
-        """glGenLists: the first of ``count`` consecutive unused names (0 if none)."""
+        """glGenLists: the first of ``count`` consecutive unused names (0 if none).
+
+        GL only asks for unused names; like Mesa, glfixed gives the ones after the
+        largest name ever used, so deleted names are not handed out again.
+        """
         if count < 0:
             raise GLError(GL_INVALID_VALUE, "glGenLists: negative range")
         if count == 0:
             return 0
-        used = self.lists.keys() | self._reserved
-        first = 1
-        while any(first + i in used for i in range(count)):
-            first += 1
-        self._reserved.update(range(first, first + count))
+        first = self._highest + 1
+        if first + count - 1 > defaults.MAX_NAME or count * 64 > defaults.MAX_ALLOCATION_BYTES:
+            raise GLError(GL_OUT_OF_MEMORY, f"glGenLists: {count} names do not fit")
+        # GL 2.1 section 5.4: the names become empty display lists (glIsList is true for them)
+        self.lists.update({name: [] for name in range(first, first + count)})
+        self._highest = first + count - 1
         return first
 
     def delete(self, first: int, count: int) -> None:
         if count < 0:
             raise GLError(GL_INVALID_VALUE, "glDeleteLists: negative range")
-        for name in range(first, first + count):
-            self.lists.pop(name, None)
-            self._reserved.discard(name)
+        for name in [n for n in self.lists if first <= n < first + count]:  # not the whole range: it may be 2^31
+            del self.lists[name]
 
     def is_list(self, name: int) -> bool:
         return name in self.lists
@@ -65,7 +72,7 @@ class DisplayLists:
         if self.compiling is None:
             raise GLError(GL_INVALID_OPERATION, "glEndList without glNewList")
         self.lists[self.compiling] = self._buffer
-        self._reserved.discard(self.compiling)
+        self._highest = max(self._highest, self.compiling)
         self.compiling, self._buffer = None, []
 
     def intercept(self, command: Callable, args: tuple, kwargs: dict | None = None) -> bool:

@@ -6,7 +6,6 @@ anything, so an erroneous command leaves the state as it was.
 
 from __future__ import annotations
 
-import math
 import operator
 from collections.abc import Callable, Sequence
 
@@ -24,7 +23,7 @@ _MATERIAL_PROPERTIES = {
     GL_EMISSION: (GL_EMISSION,),
     GL_SHININESS: (GL_SHININESS,),
     GL_AMBIENT_AND_DIFFUSE: (GL_AMBIENT, GL_DIFFUSE),
-    GL_COLOR_INDEXES: (),  # colour-index mode only: accepted, no effect
+    GL_COLOR_INDEXES: (GL_COLOR_INDEXES,),  # colour-index mode only: kept for glGetMaterial, no effect
 }
 _FACE_SIDES = {GL_FRONT: (GL_FRONT,), GL_BACK: (GL_BACK,), GL_FRONT_AND_BACK: (GL_FRONT, GL_BACK)}
 #: the light parameters a LightState holds
@@ -88,7 +87,8 @@ class Lighting:
         #: colour material tracking; False) or the lights' colours (True)
         self._on_values_change = on_values_change or (lambda lights: on_change())
         self.lights = [defaults.light_defaults(i) for i in range(defaults.MAX_LIGHTS)]
-        self.materials = {side: dict(defaults.MATERIAL_DEFAULTS) for side in (GL_FRONT, GL_BACK)}
+        self.materials = {side: {**defaults.MATERIAL_DEFAULTS, GL_COLOR_INDEXES: defaults.MATERIAL_COLOR_INDEXES}
+                          for side in (GL_FRONT, GL_BACK)}
         self.model = dict(defaults.LIGHT_MODEL_DEFAULTS)
         self.color_material_face = defaults.RASTER_DEFAULTS[GL_COLOR_MATERIAL_FACE]
         self.color_material_mode = defaults.RASTER_DEFAULTS[GL_COLOR_MATERIAL_PARAMETER]
@@ -102,16 +102,16 @@ class Lighting:
         if pname not in defaults.LIGHT_PARAM_SIZE:
             raise GLError(GL_INVALID_ENUM, f"glLight: unknown parameter {int(pname):#x}")
         v = _values(lenient_color(pname, values, scalar), defaults.LIGHT_PARAM_SIZE[pname], scalar, "glLight")
-        if pname == GL_SPOT_EXPONENT and not defaults.SPOT_EXPONENT_RANGE[0] <= v[0] <= defaults.SPOT_EXPONENT_RANGE[1]:
+        # the ranges are tested as the reference pages word them, so NaN (no comparison holds) passes,
+        # as in Mesa: GL 2.1 2.1.1 leaves non-numbers unspecified but forbids them to stop the GL
+        low, high = defaults.SPOT_EXPONENT_RANGE
+        if pname == GL_SPOT_EXPONENT and (v[0] < low or v[0] > high):
             raise GLError(GL_INVALID_VALUE, f"GL_SPOT_EXPONENT {v[0]} outside [0, 128]")
-        if pname == GL_SPOT_CUTOFF and not (
-            defaults.SPOT_CUTOFF_RANGE[0] <= v[0] <= defaults.SPOT_CUTOFF_RANGE[1] or v[0] == 180.0
-        ):
+        low, high = defaults.SPOT_CUTOFF_RANGE
+        if pname == GL_SPOT_CUTOFF and (v[0] < low or v[0] > high) and v[0] != 180.0:
             raise GLError(GL_INVALID_VALUE, f"GL_SPOT_CUTOFF {v[0]} is neither in [0, 90] nor 180")
         if pname in (GL_CONSTANT_ATTENUATION, GL_LINEAR_ATTENUATION, GL_QUADRATIC_ATTENUATION) and v[0] < 0:
             raise GLError(GL_INVALID_VALUE, f"attenuation {v[0]} is negative")
-        if any(math.isnan(x) for x in v):
-            raise GLError(GL_INVALID_VALUE, "glLight: NaN")
         if pname == GL_POSITION:
             v = tuple(float(x) for x in modelview @ np.array(v))
         elif pname == GL_SPOT_DIRECTION:
@@ -145,7 +145,8 @@ class Lighting:
         if pname not in _MATERIAL_PROPERTIES:
             raise GLError(GL_INVALID_ENUM, f"glMaterial: unknown parameter {int(pname):#x}")
         v = _values(lenient_color(pname, values, scalar), defaults.MATERIAL_PARAM_SIZE[pname], scalar, "glMaterial")
-        if pname == GL_SHININESS and not defaults.SHININESS_RANGE[0] <= v[0] <= defaults.SHININESS_RANGE[1]:
+        low, high = defaults.SHININESS_RANGE
+        if pname == GL_SHININESS and (v[0] < low or v[0] > high):  # NaN passes, as for glLight
             raise GLError(GL_INVALID_VALUE, f"GL_SHININESS {v[0]} outside [0, 128]")
         for side in _FACE_SIDES[face]:
             for prop in _MATERIAL_PROPERTIES[pname]:
@@ -156,7 +157,7 @@ class Lighting:
     def get_material(self, face: int, pname: int, tracked: set[tuple[int, int]], color) -> tuple[float, ...]:
         if face not in (GL_FRONT, GL_BACK):
             raise GLError(GL_INVALID_ENUM, f"glGetMaterial: face must be GL_FRONT or GL_BACK, not {int(face):#x}")
-        if pname not in defaults.MATERIAL_DEFAULTS:
+        if pname not in self.materials[GL_FRONT]:
             raise GLError(GL_INVALID_ENUM, f"glGetMaterial: unknown parameter {int(pname):#x}")
         if (face, pname) in tracked:
             return tuple(color)
@@ -190,6 +191,8 @@ class Lighting:
             raise GLError(GL_INVALID_ENUM, f"GL_LIGHT_MODEL_COLOR_CONTROL: {v[0]}")
         if pname == GL_LIGHT_MODEL_SPECULAR_GLFIXED and int(v[0]) not in defaults.SPECULAR_MODELS:
             raise GLError(GL_INVALID_ENUM, f"GL_LIGHT_MODEL_SPECULAR_GLFIXED: {v[0]}")
+        if pname in (GL_LIGHT_MODEL_LOCAL_VIEWER, GL_LIGHT_MODEL_TWO_SIDE):
+            v = (1.0 if v[0] != 0.0 else 0.0,)  # booleans: any non-zero value is GL_TRUE
         self.model[pname] = v
         self._on_change()
 

@@ -7,6 +7,7 @@ into :class:`~glfixed.frame.Draw` commands that carry an immutable
 
 from __future__ import annotations
 
+import math
 from dataclasses import replace
 
 import numpy as np
@@ -17,7 +18,7 @@ from glfixed.frame import TRIANGLES, Accum, Clear, Draw, FramebufferConfig, LINE
 from glfixed.tracker import accumulation, defaults
 from glfixed.tracker.assembly import VERTICES_PER_PRIMITIVE, assemble
 from glfixed.tracker.attributes import MAX_ATTRIB_STACK_DEPTH, AttribStack
-from glfixed.tracker.buffers import FragmentOps
+from glfixed.tracker.buffers import FRAMEBUFFER_PNAMES, FragmentOps
 from glfixed.tracker.client_attributes import ClientAttribStack
 from glfixed.tracker import queries
 from glfixed.tracker.clip_planes import ClipPlanes
@@ -31,10 +32,15 @@ from glfixed.tracker.overrides import Overrides
 from glfixed.tracker.pixels import PixelOperations
 from glfixed.tracker.stipple import pack_polygon_stipple, unpack_polygon_stipple
 from glfixed.tracker.selection import RenderModes
-from glfixed.tracker.values import clamped_color
+from glfixed.tracker.values import clamp01, clamped_color
 from glfixed.transforms import to_gl
 from glfixed.tracker.textures import TextureTracker
 from glfixed.tracker.vertices import Vertices
+
+def _finite_or(value: float, fallback: float) -> float:
+    """A size the backends can draw with: NaN and infinities (accepted, GL 2.1 2.1.1) draw at ``fallback``."""
+    return value if math.isfinite(value) else fallback
+
 
 _CLEAR_BITS = GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT | GL_ACCUM_BUFFER_BIT
 
@@ -205,13 +211,13 @@ class Tracker(FragmentOps):
         self.set_raster(GL_SHADE_MODEL, mode, defaults.SHADE_MODELS)
 
     def set_point_size(self, size: float) -> None:
-        if not size > 0:
+        if size <= 0:  # the glPointSize page's words: NaN passes (as in Mesa) and draws at size 1
             self.check_outside_begin_end("glPointSize")
             raise GLError(GL_INVALID_VALUE, f"glPointSize({size}): must be > 0")
         self.set_raster(GL_POINT_SIZE, float(size))
 
     def set_line_width(self, width: float) -> None:
-        if not width > 0:
+        if width <= 0:
             self.check_outside_begin_end("glLineWidth")
             raise GLError(GL_INVALID_VALUE, f"glLineWidth({width}): must be > 0")
         self.set_raster(GL_LINE_WIDTH, float(width))
@@ -228,16 +234,18 @@ class Tracker(FragmentOps):
 
     def set_polygon_offset(self, factor: float, units: float) -> None:
         self.check_outside_begin_end("glPolygonOffset")
-        self.raster[GL_POLYGON_OFFSET_FACTOR] = float(factor)
-        self.raster[GL_POLYGON_OFFSET_UNITS] = float(units)
+        factor, units = float(factor), float(units)  # both converted before either is stored
+        self.raster[GL_POLYGON_OFFSET_FACTOR] = factor
+        self.raster[GL_POLYGON_OFFSET_UNITS] = units
         self.changed()
 
     def set_line_stipple(self, factor: int, pattern: int) -> None:
         """glLineStipple: the factor is clamped to [1, 256], the pattern kept to 16 bits (a GLushort)."""
         self.check_outside_begin_end("glLineStipple")
         low, high = defaults.LINE_STIPPLE_REPEAT_RANGE
-        self.raster[GL_LINE_STIPPLE_REPEAT] = min(max(int(factor), low), high)
-        self.raster[GL_LINE_STIPPLE_PATTERN] = int(pattern) & 0xFFFF
+        factor, pattern = int(factor), int(pattern)  # both converted before either is stored
+        self.raster[GL_LINE_STIPPLE_REPEAT] = min(max(factor, low), high)
+        self.raster[GL_LINE_STIPPLE_PATTERN] = pattern & 0xFFFF
         self.changed()
 
     def polygon_stipple_rows(self, mask) -> tuple[int, ...]:
@@ -300,7 +308,7 @@ class Tracker(FragmentOps):
             raise GLError(GL_INVALID_ENUM, f"glAlphaFunc: {int(func):#x} is not a comparison function")
         self.raster[GL_ALPHA_TEST_FUNC] = int(func)
         # ref is a GLclampf: a 32-bit float, clamped (it decides 8-bit ties such as 0.3 * 255)
-        self.raster[GL_ALPHA_TEST_REF] = float(np.float32(min(max(float(ref), 0.0), 1.0)))
+        self.raster[GL_ALPHA_TEST_REF] = float(np.float32(clamp01(ref)))
         self.changed()
 
     # -- current attributes -------------------------------------------------------------
@@ -408,12 +416,21 @@ class Tracker(FragmentOps):
         self.check_outside_begin_end("glDrawArrays/glDrawElements")
         if mode not in VERTICES_PER_PRIMITIVE:
             raise GLError(GL_INVALID_ENUM, f"not a primitive mode: {int(mode):#x}")
+        self.draw_gathered(mode, self.gather_client_arrays(indices))
+
+    def gather_client_arrays(self, indices: np.ndarray) -> tuple | None:
+        """The enabled client arrays' values at ``indices`` (None without GL_VERTEX_ARRAY)."""
+        if GL_VERTEX_ARRAY not in self.vertices.enabled_arrays:
+            return None  # no vertices: nothing is drawn, and it is no error (GL 2.1 section 2.8; Mesa)
         position, normal, color, texcoord = self.vertices.gather(indices)
         edge = self.vertices.gather_edge_flags(indices)
         extras = self.vertices.gather_extra(indices) if self.vertices.extra_arrays_enabled() else None
-        # a display list keeps the array contents of compile time (GL 2.1 section 5.4)
-        if not self.lists.intercept(self._emit, (mode, position, normal, color, texcoord, edge, extras)):
-            self._emit(mode, position, normal, color, texcoord, edge, extras)
+        return position, normal, color, texcoord, edge, extras
+
+    def draw_gathered(self, mode: int, arrays: tuple | None) -> None:
+        """Draw what :meth:`gather_client_arrays` returned (a display list keeps that, GL 2.1 5.4)."""
+        if arrays is not None:
+            self._emit(mode, *arrays)
 
     @property
     def current_texcoord(self) -> tuple[float, float, float, float]:
@@ -746,8 +763,8 @@ class Tracker(FragmentOps):
             depth_mask=raster[GL_DEPTH_WRITEMASK],
             blend_src=raster[GL_BLEND_SRC],
             blend_dst=raster[GL_BLEND_DST],
-            point_size=raster[GL_POINT_SIZE],
-            line_width=raster[GL_LINE_WIDTH],
+            point_size=_finite_or(raster[GL_POINT_SIZE], 1.0),
+            line_width=_finite_or(raster[GL_LINE_WIDTH], 1.0),
             fog=caps[GL_FOG],
             fog_mode=raster[GL_FOG_MODE],
             fog_density=raster[GL_FOG_DENSITY],
@@ -789,6 +806,8 @@ class Tracker(FragmentOps):
             return (m.depth(depths[pname]),)
         simple = {
             GL_MATRIX_MODE: m.mode,
+            GL_COLOR_MATERIAL_FACE: self.lighting.color_material_face,
+            GL_COLOR_MATERIAL_PARAMETER: self.lighting.color_material_mode,
             GL_MAX_LIGHTS: defaults.MAX_LIGHTS,
             GL_MAX_MODELVIEW_STACK_DEPTH: defaults.MAX_MODELVIEW_STACK_DEPTH,
             GL_MAX_PROJECTION_STACK_DEPTH: defaults.MAX_PROJECTION_STACK_DEPTH,
@@ -803,7 +822,7 @@ class Tracker(FragmentOps):
             GL_MAX_VIEWPORT_DIMS: defaults.MAX_VIEWPORT_DIMS,
             GL_ATTRIB_STACK_DEPTH: len(self.attributes.entries),
             GL_MAX_ATTRIB_STACK_DEPTH: MAX_ATTRIB_STACK_DEPTH,
-            **self.framebuffer_queries(),
+            **(self.framebuffer_queries() if pname in FRAMEBUFFER_PNAMES else {}),
             GL_MAX_CLIP_PLANES: defaults.MAX_CLIP_PLANES,
             GL_EDGE_FLAG: self.vertices.edge_flag,
             GL_EDGE_FLAG_ARRAY: GL_EDGE_FLAG_ARRAY in self.vertices.enabled_arrays,
@@ -821,6 +840,9 @@ class Tracker(FragmentOps):
             value = self.lighting.model[pname]
         elif pname in self.caps:
             value = self.caps[pname]
+        elif pname in (GL_VERTEX_ARRAY, GL_NORMAL_ARRAY, GL_COLOR_ARRAY, GL_TEXTURE_COORD_ARRAY,
+                       GL_SECONDARY_COLOR_ARRAY, GL_FOG_COORD_ARRAY, GL_EDGE_FLAG_ARRAY):
+            value = self.vertices.array_enabled(pname)  # glGet reads the client array enables too
         elif self.pixels.knows(pname):
             value = self.pixels.get(pname)
         elif pname in self.evaluators.grid:

@@ -12,7 +12,10 @@ Decisions where GL leaves room (README, "Texturing"):
 * A client buffer shorter than the unpack rules require raises
   ``GL_INVALID_OPERATION`` (GL's rule for reads beyond a pixel buffer object).
 * Texture borders are not supported: ``border = 1`` raises ``GL_INVALID_VALUE``.
-* Names freed by ``glDeleteTextures`` are reused (smallest free name first).
+* ``glGenTextures`` hands out the names after the largest name ever generated
+  or bound, as Mesa does, so freed names are not reused; every change of an
+  object draws a fresh ``version`` from one global counter, so ``(name, version)``
+  never repeats, even for a name a program binds again after deleting it.
 * A unit uses its highest-priority enabled target (cube map, 3D, 2D, 1D); when that
   texture is incomplete the unit applies no texture (GL 2.1 sections 3.8.10, 3.8.15).
 """
@@ -64,6 +67,13 @@ def unit_index(texture, what: str) -> int:
     return i
 
 
+def check_allocation(nbytes: int, what: str) -> None:
+    """GL_OUT_OF_MEMORY, before anything is allocated, for more than MAX_ALLOCATION_BYTES."""
+    if nbytes > defaults.MAX_ALLOCATION_BYTES:
+        raise GLError(GL_OUT_OF_MEMORY, f"{what} needs {nbytes} bytes; glfixed allocates at most "
+                                        f"{defaults.MAX_ALLOCATION_BYTES} for one command")
+
+
 class UnitState:
     """The server state of one texture unit (GL 2.1 tables 6.20-6.22, per unit)."""
 
@@ -105,7 +115,7 @@ class TextureTracker:
         self.defaults = {t: TextureObject(0, t) for t in TARGETS}
         self.objects: dict[int, TextureObject] = {}
         self.reserved: set[int] = set()  # generated, not yet bound
-        self._low = 1  # no free name is below this
+        self._next = 1  # the name after the largest ever generated or bound
         self._peak = 0  # most objects alive since the dict was last compacted
         self.units = [UnitState() for _ in range(UNITS)]
         self.active = 0  # glActiveTexture's unit
@@ -146,15 +156,13 @@ class TextureTracker:
         n = int(n)
         if n < 0:
             raise GLError(GL_INVALID_VALUE, f"glGenTextures: n = {n} is negative")
-        names = []
-        name = self._low
-        for _ in range(n):
-            while name in self.objects or name in self.reserved:
-                name += 1
-            names.append(name)
-            self.reserved.add(name)
-            name += 1
-        self._low = name
+        if self._next + n - 1 > defaults.MAX_NAME or n * 64 > defaults.MAX_ALLOCATION_BYTES:
+            raise GLError(GL_OUT_OF_MEMORY, f"glGenTextures: {n} names do not fit")
+        # GL only asks for unused names; like Mesa, glfixed hands out the ones after the largest
+        # name ever used, so a deleted name is not given out again
+        names = list(range(self._next, self._next + n))
+        self.reserved.update(names)
+        self._next += n
         return names
 
     def delete(self, names: Sequence[int]) -> None:
@@ -175,7 +183,6 @@ class TextureTracker:
                 if self.bump_name == name:
                     self.bump_name = 0
                 self.deleted.add(name)
-            self._low = min(self._low, name)
         if len(self.objects) * 4 < self._peak:
             # dicts never shrink on deletion; a copy does, so mass deletes give memory back
             self.objects, self.reserved = dict(self.objects), set(self.reserved)
@@ -202,6 +209,7 @@ class TextureTracker:
             raise GLError(GL_INVALID_OPERATION, f"texture {name} was created for another target")
         if name and obj is None:
             self.reserved.discard(name)
+            self._next = max(self._next, name + 1)
             self.objects[name] = TextureObject(name, target)
             self._peak = max(self._peak, len(self.objects))
         elif obj is not None:
@@ -250,23 +258,30 @@ class TextureTracker:
     ) -> None:
         """glTexImage1D (dims=1, height 1), glTexImage2D (2D or a cube face) and glTexImage3D."""
         target = self._image_target(target, dims, f"glTexImage{dims}D")
-        fmt, type_ = self._check_format_type(fmt, type_)
+        # checked in Mesa's order (GL does not rank errors): level, border, sizes, format and type,
+        # internal format, then the size limit of the level
         level = self._check_level(level, target)
+        if int(border) not in (0, 1):
+            raise GLError(GL_INVALID_VALUE, f"border {border} is not 0 or 1")
+        if int(border) == 1:
+            raise GLError(GL_INVALID_VALUE, "texture borders are not supported by glfixed (use border 0)")
+        width, height, depth = int(width), int(height), int(depth)
+        if width < 0 or height < 0 or depth < 0:
+            raise GLError(GL_INVALID_VALUE, f"negative size {width}x{height}x{depth}")
+        fmt, type_ = self._check_format_type(fmt, type_)
         ifmt = _enum(internal_format)
         if ifmt not in defaults.INTERNAL_FORMATS:
             raise GLError(GL_INVALID_VALUE, f"internal format {internal_format!r} is not supported")
-        width, height, depth = int(width), int(height), int(depth)
         limit = {GL_TEXTURE_3D: defaults.MAX_3D_TEXTURE_SIZE}.get(
             target, defaults.MAX_CUBE_MAP_TEXTURE_SIZE if target in CUBE_FACES else defaults.MAX_TEXTURE_SIZE)
-        if not all(0 <= n <= limit for n in (width, height, depth)):
-            raise GLError(GL_INVALID_VALUE, f"size {width}x{height}x{depth} outside [0, {limit}]")
+        largest = limit >> level
+        if not all(n <= largest for n in (width, height, depth)):
+            raise GLError(GL_INVALID_VALUE, f"size {width}x{height}x{depth} exceeds {largest}, "
+                                            f"the largest at level {level}")
         if target in CUBE_FACES and width != height:
             raise GLError(GL_INVALID_VALUE, f"a cube map face must be square, not {width}x{height}")
-        if int(border) == 1:
-            raise GLError(GL_INVALID_VALUE, "texture borders are not supported by glfixed (use border 0)")
-        if int(border) != 0:
-            raise GLError(GL_INVALID_VALUE, f"border {border} is not 0 or 1")
         base = defaults.INTERNAL_FORMATS[ifmt]
+        check_allocation(width * height * depth * BASE_CHANNELS[base] * 4, f"a {width}x{height}x{depth} texture image")
         shape = (height, width) if dims < 3 else (depth, height, width)
         if data is None:
             image = np.zeros((*shape, BASE_CHANNELS[base]), dtype=np.float32)
@@ -285,7 +300,7 @@ class TextureTracker:
                       dims: int = 2, zoffset: int = 0, depth: int = 1) -> None:
         """glTexSubImage1D / 2D / 3D."""
         target = self._image_target(target, dims, f"glTexSubImage{dims}D")
-        fmt, type_ = self._check_format_type(fmt, type_)
+        # Mesa's order: level, sizes, the level's image, format and type, then the offsets
         level = self._check_level(level, target)
         x, y, z = int(xoffset), int(yoffset), int(zoffset)
         width, height, depth = int(width), int(height), int(depth)
@@ -296,6 +311,7 @@ class TextureTracker:
         lvl = images.get(level)
         if lvl is None:
             raise GLError(GL_INVALID_OPERATION, f"level {level} has no image (call glTexImage first)")
+        fmt, type_ = self._check_format_type(fmt, type_)
         if (x < 0 or y < 0 or z < 0 or x + width > lvl.width or y + height > lvl.height
                 or z + depth > lvl.depth):
             raise GLError(GL_INVALID_VALUE, "sub-image outside the texture image")
