@@ -258,7 +258,7 @@ def test_nan_is_accepted_where_mesa_accepts_it(gl):
     glPointSize(nan)
     glLineWidth(nan)
     assert glGetError() == GL_NO_ERROR
-    assert np.isnan(glGetFloatv(GL_POINT_SIZE)) and np.isnan(glGetLightfv(GL_LIGHT0, GL_SPOT_CUTOFF)[0])
+    assert np.isnan(glGetFloatv(GL_POINT_SIZE)) and np.isnan(glGetLightfv(GL_LIGHT0, GL_SPOT_CUTOFF))
     assert gl.tracker.render_state().point_size == 1.0  # what the backends draw with
     # clamped values: NaN becomes 0, as Mesa stores it
     glClearColor(nan, 0.5, 2.0, -1.0)

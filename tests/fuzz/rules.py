@@ -752,26 +752,15 @@ def _compressed_formats(mismatch, evidence) -> bool:
             and not np.any(np.asarray(mismatch.glfixed, np.float64)))
 
 
-_INERT = {C.GL_POINT_SMOOTH, C.GL_LINE_SMOOTH, C.GL_POLYGON_SMOOTH, C.GL_DITHER}
-
-
-def _enabled_at_some_point(evidence, caps: set[int]) -> bool:
-    return any(int(s.call.args[0]) in caps for s in _steps_named(evidence, "glEnable"))
-
-
 COMPRESSED_FORMATS = Rule(
     "glfixed stores every texture uncompressed: GL_NUM_COMPRESSED_TEXTURE_FORMATS is 0", "README Known limits",
     _compressed_formats)
-RECORDED_WITHOUT_EFFECT = Rule(
-    "smoothing and dithering are recorded but do not change glfixed's picture",
-    "README Covered (\"Recorded but without effect on the image\")",
-    lambda m, e: m.kind == "image" and _enabled_at_some_point(e, _INERT))
 
 #: every exemption there is
 RULES: tuple[Rule, ...] = (
     NON_FINITE, ROUNDING_EDGES, VERTEX_OUTSIDE_BEGIN, LINE_ENDS, POLYGON_SPLIT, SHININESS_ZERO, COLOR_MATERIAL_BACK, FOG_BEFORE_CLAMP, GENERATE_MIPMAP_FILTER,
     SCALAR_FORM_VECTOR_PNAME, INTEGER_QUERIES_ROUND, EMPTY_LEVEL_INTERNAL_FORMAT, BOOLEANS_READ_AS_ONE,
-    RECORDED_WITHOUT_EFFECT, MATERIAL_IN_BEGIN, EMULATED_WRAP, COMPILE_AND_EXECUTE_BEGIN_END, ARRAYS_WITHOUT_VERTEX_ARRAY,
+    MATERIAL_IN_BEGIN, EMULATED_WRAP, COMPILE_AND_EXECUTE_BEGIN_END, ARRAYS_WITHOUT_VERTEX_ARRAY,
     SATURATE_DESTINATION, LISTED_INDEX_TYPE, LINE_LOOP_FORMAT_GROWTH, STALE_TEXCOORDS,
     COMPRESSED_FORMATS, LISTED_INTEGER_BORDER, NEGATIVE_STRIDE_KEPT, LIST_BEGIN_INSIDE_BEGIN,
     ACTIVE_UNIT_BEYOND_EIGHT, MULTITEXCOORD_NOT_A_UNIT, STIPPLED_UNFILLED_POLYGONS,
