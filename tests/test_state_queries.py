@@ -292,3 +292,22 @@ def test_get_pointer_returns_the_array_given():
         assert gl.glGetPointerv(gl.GL_FOG) is None and gl.glGetError() == gl.GL_INVALID_ENUM
     finally:
         ctx.release()
+
+
+def test_query_arrays_have_pyopengls_types():
+    """glGetDoublev/glGetIntegerv/glGetBooleanv arrays come back as float64, int32 and
+    uint8 (GLboolean) with PyOpenGL's shapes, and the same values as Mesa's."""
+    pnames = ("GL_MODELVIEW_MATRIX", "GL_CURRENT_COLOR", "GL_VIEWPORT", "GL_COLOR_WRITEMASK")
+
+    def sequence(gl, errors):
+        gl.glColor4f(0.25, 0.5, 0.75, 1.0)
+        gl.glColorMask(1, 0, 1, 0)
+        gl.glRotatef(30.0, 0.0, 0.0, 1.0)
+        gl.glViewport(1, 2, 5, 6)
+        gets = (gl.glGetDoublev, gl.glGetDoublev, gl.glGetIntegerv, gl.glGetBooleanv)
+        return [get(getattr(gl, name)) for get, name in zip(gets, pnames)]
+
+    expected, actual = _both(sequence)
+    for name, e, a in zip(pnames, expected, actual):
+        assert (a.dtype, a.shape) == (e.dtype, e.shape), name
+        np.testing.assert_array_equal(a, e, err_msg=name)

@@ -160,7 +160,14 @@ def glGetFloatv(pname: int):
     return values if values.size != 1 else float(values[0])
 
 
-glGetDoublev = glGetFloatv
+@outside_begin_end
+def glGetDoublev(pname: int):
+    """glGetFloatv's values (GL keeps this state in single precision, as Mesa does) as
+    float64 arrays, the type PyOpenGL's glGetDoublev returns."""
+    values = np.array(_get(pname), dtype=np.float32).astype(np.float64)
+    if values.size == 16:
+        return values.reshape(4, 4)
+    return values if values.size != 1 else float(values[0])
 
 
 @outside_begin_end
@@ -172,7 +179,7 @@ def glGetIntegerv(pname: int):
         ints = mapped_to_int(values, single_precision=pname != GL_DEPTH_CLEAR_VALUE)
     else:
         ints = rounded_to_int(values)  # nearest, halves away from zero, saturated
-    return ints if ints.size != 1 else int(ints[0])
+    return ints.astype(np.int32) if ints.size != 1 else int(ints[0])  # GLint, as PyOpenGL's arrays
 
 
 _MAPPED_TO_INTEGERS = frozenset({
@@ -185,7 +192,7 @@ _MAPPED_TO_INTEGERS = frozenset({
 @outside_begin_end
 def glGetBooleanv(pname: int):
     values = np.array(_get(pname), dtype=np.float64) != 0
-    return values if values.size != 1 else bool(values[0])
+    return values.astype(np.uint8) if values.size != 1 else bool(values[0])  # GLboolean arrays, as PyOpenGL's
 
 
 def glGetError() -> int:

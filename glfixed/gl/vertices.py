@@ -11,7 +11,7 @@ import numpy as np
 from glfixed.constants import *  # noqa: F403
 from glfixed.errors import GLError, NoCurrentContextError
 from glfixed.gl import _current
-from glfixed.gl import _current as _binding  # the hot path reads the current context itself
+from glfixed.gl._current import _local  # the hot path reads the calling thread's current context itself
 from glfixed.gl._current import gl_command, outside_begin_end, tracker
 from glfixed.tracker.assembly import VERTICES_PER_PRIMITIVE
 from glfixed.tracker.textures import check_allocation
@@ -113,7 +113,7 @@ globals().update(_exports)
 # given: glEnd converts the whole primitive to float32 at once (numpy does what
 # float() would), and a query converts the current normal.
 def glVertex3f(x: float, y: float, z: float) -> None:
-    context = _binding._current
+    context = _local.context
     if context is None:
         raise NoCurrentContextError()
     t = context.tracker
@@ -131,7 +131,7 @@ def glVertex3f(x: float, y: float, z: float) -> None:
 
 
 def glVertex2f(x: float, y: float) -> None:
-    context = _binding._current
+    context = _local.context
     if context is None:
         raise NoCurrentContextError()
     t = context.tracker
@@ -140,7 +140,7 @@ def glVertex2f(x: float, y: float) -> None:
 
 
 def glNormal3f(x: float, y: float, z: float) -> None:
-    context = _binding._current
+    context = _local.context
     if context is None:
         raise NoCurrentContextError()
     t = context.tracker
@@ -149,7 +149,7 @@ def glNormal3f(x: float, y: float, z: float) -> None:
 
 
 def glColor3f(r: float, g: float, b: float) -> None:
-    context = _binding._current
+    context = _local.context
     if context is None:
         raise NoCurrentContextError()
     t = context.tracker
@@ -158,7 +158,7 @@ def glColor3f(r: float, g: float, b: float) -> None:
 
 
 def glTexCoord2f(s: float, t: float) -> None:
-    context = _binding._current
+    context = _local.context
     if context is None:
         raise NoCurrentContextError()
     tr = context.tracker
