@@ -128,7 +128,7 @@ class Context:
     def release(self) -> None:
         self.tracker.take_commands()
         self.backend.release()
-        if _current._current is self:
+        if _current.current_or_none() is self:
             _current.make_current(None)
 
     def __enter__(self) -> Context:

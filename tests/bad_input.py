@@ -188,7 +188,7 @@ class Driver:
             self.violations.append(f"{label}: {type(error).__name__}: {error} ({where.filename}:{where.lineno})")
         finally:
             signal.alarm(0)
-        if _current._current is not self.ctx:
+        if _current.current_or_none() is not self.ctx:
             self.reset()  # a scene Renderer or create_context made its own context current
             return
         code = t.get_error() if self.ctx.tracker is t else 0

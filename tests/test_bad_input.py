@@ -78,7 +78,7 @@ def test_no_current_context_names_the_fix():
     from glfixed.errors import NoCurrentContextError
     from glfixed.gl import _current
 
-    previous = _current._current
+    previous = _current.current_or_none()
     _current.make_current(None)
     try:
         with pytest.raises(NoCurrentContextError, match="create_context"):
@@ -93,9 +93,9 @@ def test_a_released_context_leaves_none_current():
     from glfixed.gl import _current
 
     context = glfixed.create_context(4, 4, backend="cpu")
-    assert _current._current is context
+    assert _current.current_or_none() is context
     context.release()
-    assert _current._current is None
+    assert _current.current_or_none() is None
 
 
 def test_non_contiguous_and_odd_dtypes_are_read_by_value(ctx):

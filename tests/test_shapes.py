@@ -385,7 +385,7 @@ def test_matrices_match_libglu(glu_oracle, key):
     class _Holder:
         tracker = Tracker(4, 4)
 
-    previous = _current._current
+    previous = _current.current_or_none()
     _current.make_current(_Holder())
     try:
         t = _Holder.tracker
@@ -480,7 +480,7 @@ def test_glu_draws_through_the_tracker():
     class _Holder:
         tracker = Tracker(4, 4)
 
-    previous = _current._current
+    previous = _current.current_or_none()
     _current.make_current(_Holder())
     try:
         t = _Holder.tracker
@@ -516,7 +516,7 @@ def test_glut_leaves_current_normal_like_mesa(glut_oracle):
     class _Holder:
         tracker = Tracker(4, 4)
 
-    previous = _current._current
+    previous = _current.current_or_none()
     _current.make_current(_Holder())
     try:
         _Holder.tracker.set_normal(*CURRENT_NORMAL)

@@ -102,7 +102,7 @@ def test_create_release_cycles_keep_memory_flat(backend):
         lit_textured_scene(i % 3)
         ctx.read_color()
         ctx.release()
-        assert _current._current is None
+        assert _current.current_or_none() is None
         if i == warmup - 1:
             gc.collect()
             before = rss()
@@ -175,7 +175,7 @@ def test_two_contexts_alternating_in_one_thread(backend):
     finally:
         for ctx in contexts:
             ctx.release()
-    assert _current._current is None
+    assert _current.current_or_none() is None
 
 
 @pytest.mark.parametrize("backend", BACKENDS)
@@ -214,21 +214,21 @@ def test_one_context_per_thread_four_threads_at_once(backend):
 def test_the_current_context_is_per_thread():
     ctx = glfixed.create_context(4, 4, backend="cpu")
     seen = []
-    thread = threading.Thread(target=lambda: seen.append(_current._current))
+    thread = threading.Thread(target=lambda: seen.append(_current.current_or_none()))
     thread.start()
     thread.join()
-    assert seen == [None] and _current._current is ctx
+    assert seen == [None] and _current.current_or_none() is ctx
     ctx.release()
 
 
 def test_a_released_context_leaves_none_current():
     a = glfixed.create_context(4, 4, backend="cpu")
     b = glfixed.create_context(4, 4, backend="cpu")
-    assert _current._current is b
+    assert _current.current_or_none() is b
     a.release()  # not current: b stays
-    assert _current._current is b
+    assert _current.current_or_none() is b
     b.release()
-    assert _current._current is None
+    assert _current.current_or_none() is None
     from glfixed.errors import NoCurrentContextError
 
     with pytest.raises(NoCurrentContextError, match="create_context"):

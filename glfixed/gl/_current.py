@@ -29,10 +29,9 @@ def make_current(context: Context | None) -> None:
     _local.context = context
 
 
-def __getattr__(name: str):
-    if name == "_current":  # the calling thread's current context (read-only, for existing callers)
-        return _local.context
-    raise AttributeError(name)
+def current_or_none() -> Context | None:
+    """The calling thread's current context, or None."""
+    return _local.context
 
 
 def current_context() -> Context:

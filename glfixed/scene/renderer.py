@@ -71,7 +71,7 @@ class Renderer:
         unknown = [n for n in names if n not in OUTPUTS]
         if unknown or not names:
             raise ValueError(f"outputs are some of {OUTPUTS}, not {outputs!r}")
-        previous = _current._current
+        previous = _current.current_or_none()
         self.context.make_current()
         try:
             result = {}

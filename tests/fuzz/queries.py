@@ -45,7 +45,7 @@ def glget_pnames() -> tuple[str, ...]:
     from glfixed.context import Context
     from glfixed.gl import _current, glGetError, glGetFloatv
 
-    previous = _current._current
+    previous = _current.current_or_none()
     probe = Context(None, "none", 8, 8)  # type: ignore[arg-type]  # the tracker alone
     probe.make_current()
     try:
