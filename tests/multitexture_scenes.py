@@ -24,7 +24,7 @@ from functools import partial
 
 import numpy as np
 
-from texture_scenes import Namespace, checker, glfixed_namespace, pyopengl_namespace, rgba_texels  # noqa: F401
+from texture_scenes import Namespace, checker, glfixed_namespace, perspective, pyopengl_namespace, rgba_texels  # noqa: F401
 
 SIZE = 64
 CLEAR = (0.15, 0.2, 0.25, 0.0)
@@ -131,15 +131,6 @@ def sphere(g: Namespace, radius: float, slices: int, stacks: int, texcoords: boo
             for a, b in ((i, j), (i + 1, j), (i + 1, j + 1), (i, j), (i + 1, j + 1), (i, j + 1)):
                 vertex(a, b)
     g.glEnd()
-
-
-def perspective(g: Namespace, eye_z: float = 3.0) -> None:
-    g.glMatrixMode(g.GL_PROJECTION)
-    g.glLoadIdentity()
-    g.glFrustum(-0.5, 0.5, -0.5, 0.5, 1.0, 20.0)
-    g.glMatrixMode(g.GL_MODELVIEW)
-    g.glLoadIdentity()
-    g.glTranslatef(0.0, 0.0, -eye_z)
 
 
 # -- 1. GL_COMBINE: every function x source x operand --------------------------------------
