@@ -114,6 +114,24 @@ out vec4 v_eye;
 out vec3 v_normal;
 out float v_normal_length;
 out vec4 v_color;
+#if LIGHT_DOTS
+out vec4 v_ndotl[LIGHT_DOT_VECS];
+out vec4 v_ndoth[LIGHT_DOT_VECS];
+
+// the directional lights' n.VP and n.h with the vertex's (unnormalised) normal
+void light_dots(vec3 n) {
+    for (int i = 0; i < LIGHT_DOT_VECS; ++i) {
+        v_ndotl[i] = vec4(0.0);
+        v_ndoth[i] = vec4(0.0);
+    }
+    for (int i = 0; i < NUM_LIGHTS; ++i) {
+        if (lights[i].position.w == 0.0) {
+            v_ndotl[i / 4][i % 4] = dot(n, lights[i].position.xyz);
+            v_ndoth[i / 4][i % 4] = dot(n, directional_half_vector(i));
+        }
+    }
+}
+#endif
 #else
 SHADE out vec4 v_front;
 #if HAS_SECONDARY
@@ -180,6 +198,9 @@ void main() {
     v_normal = n;
     v_normal_length = length(n);
     v_color = in_color;
+#if LIGHT_DOTS
+    light_dots(n);
+#endif
 #elif LIGHTING
     vec3 P = eye.xyz / eye.w;
     light_model(0, n, P, in_color, v_front, v_front_secondary);
@@ -353,6 +374,10 @@ void main() {
 #if LIT_PER_FRAGMENT
     vec3 P = v_eye.xyz / v_eye.w;
     vec3 n = safe_normalize(v_normal) * v_normal_length;
+#if LIGHT_DOTS
+    float normal_length = length(v_normal);
+    g_dot_scale = normal_length > 0.0 ? v_normal_length / normal_length : 0.0;
+#endif
 #if BUMP
     n = bump_normal(n, P, v_texcoord);
 #endif
@@ -360,6 +385,9 @@ void main() {
     if (FRONT_FACING) {
         light_model(0, n, P, v_color, primary, secondary);
     } else {
+#if LIGHT_DOTS
+        g_dot_scale = -g_dot_scale;
+#endif
         light_model(1, -n, P, v_color, primary, secondary);
     }
 #else

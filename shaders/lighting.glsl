@@ -57,6 +57,32 @@
 #define FOLD_AMBIENT 0
 #endif
 
+// Lit per fragment with an infinite viewer, a directional light's n.VP and n.h are linear
+// in the interpolated normal: the vertex stage forms them with the unnormalised normal and
+// they are interpolated (LIGHT_DOTS), so that the fragment stage only scales them by
+// |n| / |v_normal|: the same values as dot(normalize(v_normal) |n|, VP), without the
+// light's direction and half vector in every fragment (each uniform a fragment stage reads,
+// and the half vector's square root and divisions, cost llvmpipe more than an interpolant).
+// Not with a bump map (the normal changes per fragment), the textbook's reflection model
+// or the pass-through stage of the primitive pipeline (which captures no such outputs).
+#if LIGHTING && PER_FRAGMENT && NUM_LIGHTS > 0 && !LOCAL_VIEWER && !BUMP && !PHONG_REFLECTION && !PASSTHROUGH
+#define LIGHT_DOTS 1
+#define LIGHT_DOT_VECS ((NUM_LIGHTS + 3) / 4)
+#else
+#define LIGHT_DOTS 0
+#endif
+
+#if LIGHT_DOTS && defined FRAGMENT_SHADER
+in vec4 v_ndotl[LIGHT_DOT_VECS];  // light i's n.VP at [i / 4][i % 4] (directional lights)
+in vec4 v_ndoth[LIGHT_DOT_VECS];  // and its n.h
+float g_dot_scale;                // |n| / |v_normal| of the fragment, negated for a back face
+#endif
+
+// The half vector of a directional light and an infinite viewer.
+vec3 directional_half_vector(int i) {
+    return safe_normalize(lights[i].position.xyz + vec3(0.0, 0.0, 1.0));
+}
+
 // Which material properties the vertex colour replaces (face 0 front, 1 back).
 bool tracks_emission(int f) { return f == 0 ? bool(CM_FRONT_EMISSION) : bool(CM_BACK_EMISSION); }
 bool tracks_ambient(int f) { return f == 0 ? bool(CM_FRONT_AMBIENT) : bool(CM_BACK_AMBIENT); }
@@ -92,7 +118,11 @@ void add_light(int i, bool positional, bool spot, bool attenuated, int f,
                                      : lights[i].prod_ambient[f].rgb;
     vec3 diffuse = tracks_diffuse(f) ? vc.rgb * lights[i].diffuse.rgb
                                      : lights[i].prod_diffuse[f].rgb;
+#if LIGHT_DOTS && defined FRAGMENT_SHADER
+    float ndotl = positional ? dot(n, VP) : v_ndotl[i / 4][i % 4] * g_dot_scale;
+#else
     float ndotl = dot(n, VP);
+#endif
     prim += k * (ambient + max(ndotl, 0.0) * diffuse);
 
     if (ndotl > 0.0) {  // f_i: no highlight from a light behind the surface
@@ -104,6 +134,8 @@ void add_light(int i, bool positional, bool spot, bool attenuated, int f,
 #if PHONG_REFLECTION
         // the textbook's reflection model (eq. 7.8): r = 2(l.n)n - l, (r.v)^s
         float x = dot(2.0 * ndotl * n - VP, v);
+#elif LIGHT_DOTS && defined FRAGMENT_SHADER
+        float x = positional ? dot(n, safe_normalize(VP + v)) : v_ndoth[i / 4][i % 4] * g_dot_scale;
 #else
         // GL's Blinn half vector
         float x = dot(n, safe_normalize(VP + v));
