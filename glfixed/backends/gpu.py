@@ -924,7 +924,7 @@ class GpuBackend:
     @_in_context
     def read_color_bytes(self, region: tuple[int, int, int, int], buffer: int | None = None) -> bytes:
         """The rectangle ``region`` of a colour buffer as RGBA bytes, bottom row first."""
-        return self._framebuffer.read_color(buffer, region).tobytes()
+        return self._framebuffer.read_color_bytes(buffer, region)
 
     @_in_context
     def read_depth(self) -> np.ndarray:

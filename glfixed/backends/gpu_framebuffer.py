@@ -110,6 +110,23 @@ class RawGL:
             setattr(self, name, ctypes.CFUNCTYPE(restype, *argtypes)(address))
 
 
+def _new_bytes(size: int) -> tuple[bytes, int]:
+    """A new, unfilled ``bytes`` of ``size`` and the address of its data, for GL to write
+    into before anyone else sees it (the C API's ``PyBytes_FromStringAndSize(NULL, n)``
+    contract): a read as bytes needs no copy out of an array (``tobytes`` of a 1 MB frame
+    cost 0.6 ms here, the read itself 0.06 ms)."""
+    data = _bytes_from_size(None, size)
+    return data, _bytes_address(data)
+
+
+_bytes_from_size = ctypes.pythonapi.PyBytes_FromStringAndSize
+_bytes_from_size.restype = ctypes.py_object
+_bytes_from_size.argtypes = (ctypes.c_void_p, ctypes.c_ssize_t)
+_bytes_address = ctypes.pythonapi.PyBytes_AsString
+_bytes_address.restype = ctypes.c_void_p
+_bytes_address.argtypes = (ctypes.py_object,)
+
+
 def _uints(values) -> ctypes.Array:
     values = list(values)
     return (_u * len(values))(*values)
@@ -423,6 +440,21 @@ class GpuFramebuffer:
         gl.glReadPixels(x, y, w, h, fmt, kind, out.ctypes.data)
         gl.glBindFramebuffer(_FRAMEBUFFER, self.fbo.glo)
         return out
+
+    def read_color_bytes(self, buffer: int | None, region: tuple[int, int, int, int]) -> bytes:
+        """``region`` (x, y, width, height) of a colour buffer as RGBA bytes, bottom row
+        first, rows unpadded, read by GL straight into the result."""
+        buffer = self.config.default_buffer if buffer is None else buffer
+        if self.external is not None:
+            return self.read_color(buffer, region).tobytes()
+        gl = self.gl
+        self._source(buffer, _COLOR_BIT)
+        x, y, w, h = region
+        data, address = _new_bytes(w * h * 4)
+        gl.glPixelStorei(_PACK_ALIGNMENT, 1)
+        gl.glReadPixels(x, y, w, h, _RGBA, _UNSIGNED_BYTE, address)
+        gl.glBindFramebuffer(_FRAMEBUFFER, self.fbo.glo)
+        return data
 
     def read_color(self, buffer: int | None, region: tuple[int, int, int, int] | None = None) -> np.ndarray:
         """(height, width, 4) uint8, row 0 at the bottom, of ``region`` (x, y, width,
