@@ -285,3 +285,15 @@ def test_normal_matrices_are_normal_matrix_bit_for_bit():
         batch = normal_matrices(modelviews, rescale, normalize)
         for mv, nm in zip(modelviews, batch):
             np.testing.assert_array_equal(nm, normal_matrix(mv, rescale, normalize))
+    # a run whose draws share one 3x3 (only their translations differ) takes its normal
+    # matrix once: the same values; one that differs only in a zero's sign does not
+    shared = np.tile(modelviews[7], (5, 1, 1))
+    shared[:, :3, 3] = rng.normal(size=(5, 3))
+    signed = shared.copy()
+    signed[:, :3, :3] = np.diag([1.0, 3.0, 2.0])
+    signed[3, 0, 1] = -0.0
+    for rescale, normalize in ((False, False), (True, False), (True, True)):
+        for run in (shared, signed):
+            for mv, nm in zip(run, normal_matrices(run, rescale, normalize)):
+                np.testing.assert_array_equal(nm, normal_matrix(mv, rescale, normalize))
+                assert np.array_equal(np.signbit(nm), np.signbit(normal_matrix(mv, rescale, normalize)))

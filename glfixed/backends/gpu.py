@@ -275,6 +275,11 @@ def normal_matrix(modelview: np.ndarray, rescale: bool, normalize: bool) -> np.n
 def normal_matrices(modelviews: np.ndarray, rescale: bool, normalize: bool) -> np.ndarray:
     """:func:`normal_matrix` of each of ``modelviews`` (n, 4, 4): (n, 3, 3), the same values."""
     m = np.asarray(modelviews, dtype=np.float64)[:, :3, :3]
+    bits = m.view(np.uint64)  # compared bit for bit: -0.0 and 0.0 differ in what they give
+    if len(m) > 1 and (bits == bits[0]).all():
+        # one 3x3 for the whole run (objects placed by glTranslate under one camera): its
+        # normal matrix once (normal_matrix: the same operations, so the same values)
+        return np.broadcast_to(normal_matrix(modelviews[0], rescale, normalize), m.shape)
     a, b, c, d, e, f, g, h, i = (m[:, r, k] for r in range(3) for k in range(3))
     cof = np.stack([e * i - f * h, f * g - d * i, d * h - e * g,
                     c * h - b * i, a * i - c * g, b * g - a * h,
