@@ -22,14 +22,25 @@ _MAX_DEPTH = {
 }
 
 
+def _frozen(m: np.ndarray) -> np.ndarray:
+    m.flags.writeable = False
+    return m
+
+
+_IDENTITY = _frozen(np.eye(4))
+
+
 class MatrixStacks:
     """MODELVIEW, PROJECTION and one TEXTURE stack per texture unit; operations act on
     ``mode``'s top (GL_TEXTURE: the active texture unit's stack)."""
 
     def __init__(self) -> None:
-        self.stacks: dict[int, list[np.ndarray]] = {mode: [np.eye(4)] for mode in _MAX_DEPTH}
+        # Every matrix on a stack is read-only and replaced, never changed in place: draws
+        # hold references to the tops they were drawn with, and glPushMatrix pushes the
+        # top itself, no copy.
+        self.stacks: dict[int, list[np.ndarray]] = {mode: [_IDENTITY] for mode in _MAX_DEPTH}
         self.texture_stacks: list[list[np.ndarray]] = [self.stacks[GL_TEXTURE]] + [
-            [np.eye(4)] for _ in range(1, defaults.MAX_TEXTURE_UNITS)]
+            [_IDENTITY] for _ in range(1, defaults.MAX_TEXTURE_UNITS)]
         self.mode = defaults.RASTER_DEFAULTS[defaults.GL_MATRIX_MODE]
 
     def select_texture_unit(self, unit: int) -> None:
@@ -69,18 +80,20 @@ class MatrixStacks:
         return len(self.stacks[mode])
 
     def load(self, m: np.ndarray) -> None:
-        # a fresh array: Draws hold references to the previous top
-        self.stacks[self.mode][-1] = np.array(m, dtype=np.float64)
+        self.stacks[self.mode][-1] = _frozen(np.array(m, dtype=np.float64))
 
     def multiply(self, m: np.ndarray) -> None:
         """current = current @ m (GL post-multiplies)."""
-        self.stacks[self.mode][-1] = self.current @ m
+        stack = self.stacks[self.mode]
+        top = stack[-1] @ m
+        top.flags.writeable = False
+        stack[-1] = top
 
     def push(self) -> None:
         stack = self.stacks[self.mode]
         if len(stack) >= _MAX_DEPTH[self.mode]:
             raise GLError(GL_STACK_OVERFLOW, "glPushMatrix: the stack is full")
-        stack.append(stack[-1].copy())
+        stack.append(stack[-1])
 
     def pop(self) -> None:
         stack = self.stacks[self.mode]
