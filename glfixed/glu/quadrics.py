@@ -131,6 +131,7 @@ def _draw(quad: GLUquadric, build: Callable[..., list], *args) -> None:
         except ValueError:
             quad._error(GLU_INVALID_VALUE)
             return
+        prims = tuple(prims)  # immutable: the tracker knows the same tuple for the same shape
         if key is not None:
             if len(_TESSELLATIONS) > 64:
                 _TESSELLATIONS.clear()

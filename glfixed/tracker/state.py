@@ -100,6 +100,7 @@ class Tracker(FragmentOps):
         self._immediate: tuple[tuple, list[tuple[np.ndarray, int]], list[int]] | None = None
         self._shape_cache: dict[tuple, tuple] = {}
         self._shapes: dict[tuple, _Shape] = {}  # by the ids of their primitives
+        self._last_shape: tuple[tuple, _Shape] | None = None  # (primitives tuple, its shape)
         self._snapshot: RenderState | None = None
         # the snapshot holds old materials (or light colours), nothing else old
         self._materials_changed = self._lights_changed = False
@@ -455,6 +456,8 @@ class Tracker(FragmentOps):
         ``extras`` (a :class:`~glfixed.tracker.vertices.VertexExtras`, or a dict of the scene
         API's texture coordinates by unit) where given, else the current values."""
         fields: dict = {}
+        if not (state.texture_units or state.color_sum or state.fog):
+            return fields  # no unit beyond 0, no secondary colour, no fog coordinate
         v = self.vertices
         if state.texture_units:
             fields["texture_matrices"] = tuple(self.matrices.texture_matrix(i)
@@ -596,13 +599,20 @@ class Tracker(FragmentOps):
         shade = state.shade_model
         # The generators cache their Primitive objects: the same objects, the same arrays.
         # A cache entry holds its primitives, so no other object can take one of their ids.
-        ids = tuple(map(id, primitives))
-        shape = self._shapes.get(ids)
-        if shape is None:
-            shape = _Shape(primitives)
-            self._shapes[ids] = shape
-            while len(self._shapes) > 32:
-                self._shapes.pop(next(iter(self._shapes)))
+        # The same tuple again (a quadric's cached tessellation drawn object after object)
+        # is the same shape: a tuple cannot change.
+        last = self._last_shape
+        if last is not None and last[0] is primitives:
+            shape = last[1]
+        else:
+            ids = tuple(map(id, primitives))
+            shape = self._shapes.get(ids)
+            if shape is None:
+                shape = _Shape(primitives)
+                self._shapes[ids] = shape
+                while len(self._shapes) > 32:
+                    self._shapes.pop(next(iter(self._shapes)))
+            self._last_shape = (primitives, shape) if type(primitives) is tuple else None
         # the current normal matters only to primitives that have none of their own
         # (the shape, not its ids: hashed by identity, it stands for them while it lives)
         key = (shape, shade == GL_FLAT, v.normal if shape.takes_normal else None, v.texcoord, v.color,
