@@ -297,3 +297,64 @@ def test_normal_matrices_are_normal_matrix_bit_for_bit():
             for mv, nm in zip(run, normal_matrices(run, rescale, normalize)):
                 np.testing.assert_array_equal(nm, normal_matrix(mv, rescale, normalize))
                 assert np.array_equal(np.signbit(nm), np.signbit(normal_matrix(mv, rescale, normalize)))
+
+
+def test_matrices_held_by_a_program_follow_the_modelview_across_frames():
+    """A program keeps the matrices of a camera set once (GpuBackend._bind_program skips
+    writing them again); every change of the modelview, and a run that wrote its own
+    draws' matrices into the same program, must still reach the picture."""
+
+    def fresh(setup: Callable[[], None]) -> np.ndarray:
+        ctx = glfixed.create_context(SIZE, SIZE, backend="egl")
+        try:
+            frustum(glfixed.gl, SIZE, SIZE)
+            lights_setup(glfixed.gl, 1)
+            glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT)
+            setup()
+            return ctx.read_color().copy()
+        finally:
+            ctx.release()
+
+    quadric = glu.gluNewQuadric()
+    left = lambda: (glTranslatef(-0.6, 0.0, 0.0), glu.gluSphere(quadric, 0.5, 16, 16))  # noqa: E731
+    right = lambda: (glTranslatef(0.6, 0.2, 0.0), glu.gluSphere(quadric, 0.5, 16, 16))  # noqa: E731
+
+    def both() -> None:
+        for draw in (left, right):
+            glPushMatrix()
+            draw()
+            glPopMatrix()
+
+    def run_from_left() -> None:
+        glTranslatef(-0.6, 0.0, 0.0)
+        both()
+
+    expected_left, expected_right, expected_run = fresh(left), fresh(right), fresh(run_from_left)
+    ctx = glfixed.create_context(SIZE, SIZE, backend="egl")
+    try:
+        frustum(glfixed.gl, SIZE, SIZE)
+        lights_setup(glfixed.gl, 1)
+
+        def frame() -> np.ndarray:
+            glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT)
+            glu.gluSphere(quadric, 0.5, 16, 16)
+            return ctx.read_color().copy()
+
+        assert not np.array_equal(expected_left, expected_right)
+        glPushMatrix()
+        glTranslatef(-0.6, 0.0, 0.0)
+        np.testing.assert_array_equal(frame(), expected_left)
+        np.testing.assert_array_equal(frame(), expected_left)  # the held matrices
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT)
+        both()  # one run of two draws through the same program; its pops give back the very same top
+        runs_before = ctx.backend.stats["runs"]
+        np.testing.assert_array_equal(ctx.read_color(), expected_run)
+        assert ctx.backend.stats["runs"] == runs_before + 1
+        np.testing.assert_array_equal(frame(), expected_left)  # the run's matrices are not held
+        glPopMatrix()
+        glPushMatrix()
+        glTranslatef(0.6, 0.2, 0.0)
+        np.testing.assert_array_equal(frame(), expected_right)
+        glPopMatrix()
+    finally:
+        ctx.release()

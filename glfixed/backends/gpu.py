@@ -350,6 +350,11 @@ def _gl_matrices(ms: np.ndarray) -> np.ndarray:
     return np.ascontiguousarray(ms.transpose(0, 2, 1), dtype=np.float32)
 
 
+def _read_only(m) -> bool:
+    """An array that owns its data and cannot be written: its values stay what they are."""
+    return isinstance(m, np.ndarray) and m.base is None and not m.flags.writeable
+
+
 def _mat_bytes(m: np.ndarray) -> bytes:
     """A column-vector-convention float64 matrix as GL's column-major float32."""
     return np.ascontiguousarray(np.asarray(m, dtype=np.float64).T, dtype=np.float32).tobytes()
@@ -375,6 +380,9 @@ class _Program:
         if block is not None:
             block.binding = BLOCK_BINDING
         self.block_size = block.size if block is not None else 0
+        #: (modelview, projection, (rescale, normalize)) whose matrices the uniforms hold, where
+        #: both are read-only (the tracker's stack tops: replaced, never changed); else None
+        self.matrices_of: tuple | None = None
         self.uniforms = {
             name: self.program[name]
             for name in ("u_mvp", "u_modelview", "u_normal_matrix", "u_texture_matrix", "u_point_size", "u_viewport",
@@ -776,13 +784,18 @@ class GpuBackend:
         if prog.block_size:
             self._bind_block(state)
         u = prog.uniforms
-        mv = np.asarray(draw.modelview, dtype=np.float64)
-        if "u_mvp" in u:
-            u["u_mvp"].write(_mat_bytes(np.asarray(draw.projection, dtype=np.float64) @ mv))
-        if "u_modelview" in u:
-            u["u_modelview"].write(_mat_bytes(mv))
-        if "u_normal_matrix" in u:
-            u["u_normal_matrix"].write(_mat_bytes(normal_matrix(mv, state.rescale_normal, state.normalize)))
+        modelview, projection, flags = draw.modelview, draw.projection, (state.rescale_normal, state.normalize)
+        held = prog.matrices_of
+        if held is None or held[0] is not modelview or held[1] is not projection or held[2] != flags:
+            mv = np.asarray(modelview, dtype=np.float64)
+            if "u_mvp" in u:
+                u["u_mvp"].write(_mat_bytes(np.asarray(projection, dtype=np.float64) @ mv))
+            if "u_modelview" in u:
+                u["u_modelview"].write(_mat_bytes(mv))
+            if "u_normal_matrix" in u:
+                u["u_normal_matrix"].write(_mat_bytes(normal_matrix(mv, *flags)))
+            # the same read-only matrices again (a camera set once) need no new uniforms
+            prog.matrices_of = (modelview, projection, flags) if _read_only(modelview) and _read_only(projection) else None
         self._set_shared(prog, draw, kind)
 
     def _set_shared(self, prog: _Program, draw: Draw, kind: int) -> None:
@@ -847,6 +860,7 @@ class GpuBackend:
             matrices.append((u["u_normal_matrix"],
                              _gl_matrices(normal_matrices(modelviews, state.rescale_normal, state.normalize))))
         self._set_shared(prog, first, first.vertices_per_primitive)
+        prog.matrices_of = None  # the run writes its draws' matrices
         mode = _MODES[first.vertices_per_primitive]
         state, mesh_key, vao, drawn = None, None, None, 0
         for i, draw in enumerate(batch):
