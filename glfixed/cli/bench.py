@@ -155,6 +155,14 @@ def ratio(a: list[float], b: list[float]) -> float:
     return statistics.median(x / y for x, y in zip(a, b))
 
 
+def quartiles(a: list[float], b: list[float]) -> str:
+    """The middle half of the per-round ratios a / b ("q1-q3"): how far one run's median may be off."""
+    if len(a) < 2:
+        return "-"
+    q1, _, q3 = statistics.quantiles([x / y for x, y in zip(a, b)], n=4)
+    return f"{q1:.2f}-{q3:.2f}"
+
+
 def images_agree(glfixed_side: GlfixedScene, mesa_side) -> str:
     """Draw one frame on each side (the same frame number) and compare: 'yes' when they
     agree at 1 LSB (the test suite's rule), else what differs."""
@@ -246,11 +254,11 @@ def _verdict(target: Target | None, value: float) -> str:
 
 
 def _line(name: str, readback: str, fps: float, base: float | None, value: float | None, agree: str,
-          verdict: str, cpu_value: float | None = None) -> str:
+          verdict: str, cpu_value: float | None = None, spread: str = "-") -> str:
     base_s = f"{base:9.1f}" if base is not None else f"{'-':>9s}"
     value_s = f"{value:7.2f}" if value is not None else f"{'-':>7s}"
     cpu_s = f"{cpu_value:6.2f}" if cpu_value is not None else f"{'-':>6s}"
-    return f"{name:46s} {readback:>5s} {fps:9.1f} {base_s} {value_s} {cpu_s}  {agree:6s} {verdict}"
+    return f"{name:46s} {readback:>5s} {fps:9.1f} {base_s} {value_s} {spread:>10s} {cpu_s}  {agree:6s} {verdict}"
 
 
 def run_row(row: Row, seconds: float, rounds: int) -> list[str]:
@@ -275,7 +283,7 @@ def run_row(row: Row, seconds: float, rounds: int) -> list[str]:
             value = ratio(rates["glfixed"], rates["mesa"])
             lines.append(_line(row.case.name, readback, statistics.median(rates["glfixed"]),
                                statistics.median(rates["mesa"]), value, agree, _verdict(target, value),
-                               ratio(cpu["glfixed"], cpu["mesa"])))
+                               ratio(cpu["glfixed"], cpu["mesa"]), quartiles(rates["glfixed"], rates["mesa"])))
             if floor is not None:
                 to_floor = ratio(rates["glfixed"], rates["floor"])
                 floor_target = Target(f"glfixed/floor {to_floor:.2f} (cpu {ratio(cpu['glfixed'], cpu['floor']):.2f})"
@@ -283,7 +291,7 @@ def run_row(row: Row, seconds: float, rounds: int) -> list[str]:
                 lines.append(_line("  floor: minimal moderngl, same triangles", readback,
                                    statistics.median(rates["floor"]), statistics.median(rates["mesa"]),
                                    ratio(rates["floor"], rates["mesa"]), "", _verdict(floor_target, to_floor),
-                                   ratio(cpu["floor"], cpu["mesa"])))
+                                   ratio(cpu["floor"], cpu["mesa"]), quartiles(rates["glfixed"], rates["floor"])))
     finally:
         ours.close()
         mesa.close()
@@ -311,7 +319,7 @@ def run_colour_row(seconds: float, rounds: int) -> list[str]:
                         at_most=COLOUR_COST_TARGET)
         return [_line(COLOUR_CASE.name[:46], "1x1", statistics.median(rates["changing"]),
                       statistics.median(rates["mesa"]), vs_mesa, agree, _verdict(Target(">= 1.00x", 1.0), vs_mesa),
-                      ratio(cpu["changing"], cpu["mesa"])),
+                      ratio(cpu["changing"], cpu["mesa"]), quartiles(rates["changing"], rates["mesa"])),
                 _line("  the same without the change (glfixed)", "1x1", statistics.median(rates["still"]),
                       None, None, "", _verdict(target, cost))]
     finally:
@@ -349,11 +357,13 @@ def main(argv: list[str] | None = None) -> None:
         print(line)
     print(f"\n{SIZE}x{SIZE}, every frame ends in glReadPixels (1x1 at the centre, or the full frame as RGBA "
           f"bytes); frames per second, medians of {args.rounds} alternating rounds; ratio = median of the "
-          "per-round glfixed/Mesa ratios (the targets); cpu = the same ratio of frames per second of the "
+          "per-round glfixed/Mesa ratios (the targets); q1-q3 = the middle half of those per-round ratios "
+          "(floor rows: of glfixed/floor), how far one run's median may fall; cpu = the same ratio of frames per second of the "
           "process's CPU time (llvmpipe's threads included), which other processes do not inflate.  "
           "Mesa's fixed function lights per vertex only: in per-fragment rows its figure is the same scene "
           "lit per vertex.\n")
-    header = f"{'case':46s} {'read':>5s} {'glfixed':>9s} {'Mesa FF':>9s} {'ratio':>7s} {'cpu':>6s}  {'1 LSB':6s} target"
+    header = (f"{'case':46s} {'read':>5s} {'glfixed':>9s} {'Mesa FF':>9s} {'ratio':>7s} {'q1-q3':>10s} {'cpu':>6s}  "
+              f"{'1 LSB':6s} target")
     print(header)
     print("-" * (len(header) + 30))
     for row in ROWS:
