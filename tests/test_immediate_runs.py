@@ -193,3 +193,59 @@ def test_pending_vertices_convert_as_numpy_does():
         expected = np.array(values, dtype=np.float32).reshape(-1, 4)
         got = _floats(values, 4)
     assert got.dtype == np.float32 and got.tobytes() == expected.tobytes()
+
+
+def test_each_vertex_keeps_the_colour_and_texture_coordinates_current_at_it(ctx):
+    """Colours and texture coordinates are kept per vertex only from the first change
+    while vertices are pending (tracker/vertices.py): the vertices before a change keep
+    the old value, those after take the new one, through glEnd, between primitives of one
+    run, a primitive still open when the commands are read, and an evaluated vertex."""
+    red, green, blue = (1.0, 0.0, 0.0, 1.0), (0.0, 1.0, 0.0, 1.0), (0.0, 0.0, 1.0, 1.0)
+    st = [(0.0, 0.0, 0.0, 1.0), (0.5, 0.25, 0.0, 1.0)]
+    expected_color, expected_texcoord = [], []
+
+    def vertex(x: float, y: float) -> None:
+        glVertex3f(x, y, 0.5)
+        expected_color.append(ctx.tracker.vertices.color)
+        expected_texcoord.append(ctx.tracker.vertices.texcoord)
+
+    glColor3f(*red[:3])  # nothing pending: no vertex keeps anything
+    glBegin(GL_TRIANGLES)
+    vertex(0, 0)
+    vertex(1, 0)
+    glColor3f(*red[:3])  # the same colour again: nothing changes
+    glColor3f(*green[:3])  # within a triangle
+    vertex(0, 1)
+    glEnd()
+    glBegin(GL_TRIANGLES)
+    glTexCoord2f(*st[1][:2])
+    vertex(2, 0)
+    vertex(3, 0)
+    vertex(2, 1)
+    glEnd()
+    glColor4f(*blue)  # between primitives of one run: the earlier ones stay green
+    glBegin(GL_TRIANGLES)
+    vertex(4, 0)
+    vertex(5, 0)
+    draws = _draws(ctx)  # read while the primitive is open: it keeps its vertices
+    vertex(4, 1)
+    glEnd()
+    draws += _draws(ctx)
+    assert len(draws) == 2
+    np.testing.assert_array_equal(np.concatenate([d.color for d in draws]), np.float32(expected_color))
+    np.testing.assert_array_equal(np.concatenate([d.texcoord for d in draws]), np.float32(expected_texcoord))
+    assert expected_color[:2] == [red, red] and expected_color[2:6] == [green] * 4 and expected_color[6:] == [blue] * 3
+    assert expected_texcoord[:3] == [st[0]] * 3 and expected_texcoord[3:] == [st[1]] * 6
+
+    # an evaluated vertex (its own colour and coordinates) in the middle of current ones
+    glMap1f(GL_MAP1_COLOR_4, 0.0, 1.0, 4, 2, [0.2, 0.4, 0.6, 1.0, 0.2, 0.4, 0.6, 1.0])
+    glMap1f(GL_MAP1_VERTEX_3, 0.0, 1.0, 3, 2, [0.0, 0.0, 0.5, 1.0, 0.0, 0.5])
+    glEnable(GL_MAP1_COLOR_4)
+    glEnable(GL_MAP1_VERTEX_3)
+    glBegin(GL_POINTS)
+    glVertex3f(0, 0, 0.5)
+    glEvalCoord1f(0.5)
+    glVertex3f(1, 1, 0.5)
+    glEnd()
+    (draw,) = _draws(ctx)
+    np.testing.assert_allclose(draw.color, np.float32([blue, (0.2, 0.4, 0.6, 1.0), blue]), atol=1e-6)

@@ -124,8 +124,10 @@ def glVertex3f(x: float, y: float, z: float) -> None:
             # command of immediate mode (keep the two in step)
             v.pending_position.extend((x, y, z, 1.0))
             v.pending_normal.extend(v.normal)
-            v.pending_color.append(v.color)
-            v.pending_texcoord.append(v.texcoord)
+            if v.pending_color is not None:  # None: every pending vertex has the current one
+                v.pending_color.append(v._color)
+            if v.pending_texcoord is not None:
+                v.pending_texcoord.append(v._texcoord)
             if v.pending_extra is not None:
                 v.pending_extra.append(v.extra)
 

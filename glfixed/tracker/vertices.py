@@ -105,6 +105,15 @@ def _floats(values: list[float], width: int) -> np.ndarray:
     return doubles.astype(np.float32).reshape(-1, width)
 
 
+def _current_or_rows(rows: list[tuple[float, ...]] | None, current: tuple[float, ...], count: int,
+                     everything: bool) -> np.ndarray:
+    """(count, 4) float32 of the first ``count`` pending vertices' values: their rows, or
+    (``rows`` None) the current value, which every pending vertex has."""
+    if rows is None:
+        return np.tile(np.array(current, dtype=np.float32), (count, 1))
+    return _rows(rows if everything else rows[:count], 4)
+
+
 def _rows(values: list[tuple[float, ...]], width: int) -> np.ndarray:
     """(n, width) float32 of per-vertex tuples: one tile when every vertex has the same one."""
     n = len(values)
@@ -130,21 +139,23 @@ class Vertices:
     """Current attributes, the open glBegin primitive and the client arrays."""
 
     def __init__(self) -> None:
-        self.color = defaults.CURRENT_DEFAULTS[GL_CURRENT_COLOR]
+        self._color = defaults.CURRENT_DEFAULTS[GL_CURRENT_COLOR]
         self.normal = defaults.CURRENT_DEFAULTS[GL_CURRENT_NORMAL]
-        self.texcoord = defaults.CURRENT_DEFAULTS[GL_CURRENT_TEXTURE_COORDS]
+        self._texcoord = defaults.CURRENT_DEFAULTS[GL_CURRENT_TEXTURE_COORDS]
         self.mode: int | None = None  # inside glBegin/glEnd when not None
         # Pending vertices of glBegin/glEnd primitives, kept across glEnd until the
         # tracker takes them (one conversion for a run of primitives): positions and
         # normals flat (x, y, z, w, x, ...), which numpy converts several times faster
-        # than tuples; colours and texture coordinates as the current tuples, most
-        # often one shared by every vertex.  glVertex3f (glfixed/gl/vertices.py) appends
-        # to these lists itself, as :meth:`vertex` does.
+        # than tuples.  Colours and texture coordinates are most often one for every
+        # pending vertex: their lists are None until one changes while vertices are
+        # pending (then they hold one tuple per vertex, the earlier ones the old value),
+        # and None again once the pending vertices are taken.  glVertex3f
+        # (glfixed/gl/vertices.py) appends to these lists itself, as :meth:`vertex` does.
         self._begin_count = 0  # pending vertices when the open primitive began
         self.pending_position: list[float] = []
         self.pending_normal: list[float] = []
-        self.pending_color: list[tuple[float, float, float, float]] = []
-        self.pending_texcoord: list[tuple[float, float, float, float]] = []
+        self.pending_color: list[tuple[float, float, float, float]] | None = None
+        self.pending_texcoord: list[tuple[float, float, float, float]] | None = None
         self.arrays: dict[int | tuple[int, int], ClientArray] = {}
         self.enabled_arrays: set[int | tuple[int, int]] = set()
         #: glClientActiveTexture's unit: the texture coordinate array commands act on
@@ -168,13 +179,34 @@ class Vertices:
     def inside_begin_end(self) -> bool:
         return self.mode is not None
 
+    # -- current colour and texture coordinates ----------------------------------------
+    @property
+    def color(self) -> tuple[float, float, float, float]:
+        return self._color
+
+    @color.setter
+    def color(self, value: tuple[float, float, float, float]) -> None:
+        if self.pending_color is None and self.pending_position and value != self._color:
+            self.pending_color = [self._color] * (len(self.pending_position) >> 2)
+        self._color = value
+
+    @property
+    def texcoord(self) -> tuple[float, float, float, float]:
+        return self._texcoord
+
+    @texcoord.setter
+    def texcoord(self, value: tuple[float, float, float, float]) -> None:
+        if self.pending_texcoord is None and self.pending_position and value != self._texcoord:
+            self.pending_texcoord = [self._texcoord] * (len(self.pending_position) >> 2)
+        self._texcoord = value
+
     # -- GL 1.3-1.4 current attributes ------------------------------------------------
     def _set_extra(self, extra: tuple) -> None:
         if self.pending_extra is None:
             if extra == self.extra:
                 return
             # from now on every vertex records them; the pending ones had the old values
-            self.pending_extra = [self.extra] * len(self.pending_color)
+            self.pending_extra = [self.extra] * self.pending
         self.extra = extra
 
     @property
@@ -218,7 +250,7 @@ class Vertices:
         if mode not in MODES:
             raise GLError(GL_INVALID_ENUM, f"glBegin: not a primitive mode: {int(mode):#x}")
         self.mode = mode
-        self._begin_count = len(self.pending_color)
+        self._begin_count = self.pending
         self._edge_changes = []
         self._begin_edge_flag = self.edge_flag
 
@@ -226,7 +258,7 @@ class Vertices:
         """glEdgeFlag: the flag of the vertices that follow."""
         self.edge_flag = bool(flag)
         if self.mode is not None:
-            self._edge_changes.append((len(self.pending_color) - self._begin_count, self.edge_flag))
+            self._edge_changes.append((self.pending - self._begin_count, self.edge_flag))
 
     def vertex(self, x: float, y: float, z: float, w: float) -> None:
         # glVertex3f repeats this body inline: keep the two in step
@@ -234,8 +266,10 @@ class Vertices:
             return  # GL: a vertex outside glBegin/glEnd has no effect
         self.pending_position.extend((x, y, z, w))
         self.pending_normal.extend(self.normal)
-        self.pending_color.append(self.color)
-        self.pending_texcoord.append(self.texcoord)
+        if self.pending_color is not None:
+            self.pending_color.append(self._color)
+        if self.pending_texcoord is not None:
+            self.pending_texcoord.append(self._texcoord)
         if self.pending_extra is not None:
             self.pending_extra.append(self.extra)
 
@@ -243,6 +277,11 @@ class Vertices:
         """A vertex with attributes of its own (an evaluated one): the current values stay."""
         if self.mode is None:
             return
+        n = self.pending
+        if self.pending_color is None:
+            self.pending_color = [self._color] * n
+        if self.pending_texcoord is None:
+            self.pending_texcoord = [self._texcoord] * n
         self.pending_position.extend(position)
         self.pending_normal.extend(normal)
         self.pending_color.append(tuple(color))
@@ -257,7 +296,7 @@ class Vertices:
         if self.mode is None:
             raise GLError(GL_INVALID_OPERATION, "glEnd without glBegin")
         mode, self.mode = self.mode, None
-        count = len(self.pending_color) - self._begin_count
+        count = self.pending - self._begin_count
         self.last_edge_flags = self._vertex_edge_flags(count)
         return mode, count
 
@@ -273,38 +312,43 @@ class Vertices:
     @property
     def pending(self) -> int:
         """Vertices of closed (and the open) primitives not taken yet."""
-        return len(self.pending_color)
+        return len(self.pending_position) >> 2
 
     def take(self, count: int) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, VertexExtras | None]:
         """The first ``count`` pending vertices as float32 arrays (position (n, 4), normal
         (n, 3), colour (n, 4), texcoord (n, 4)) and their GL 1.3-1.4 attributes (None:
         the current ones); they are no longer pending."""
         p, n, c, t = self.pending_position, self.pending_normal, self.pending_color, self.pending_texcoord
-        everything = count == len(c)  # the usual case: no slices to copy
+        everything = count == self.pending  # the usual case: no slices to copy
         arrays = (
             _floats(p if everything else p[: 4 * count], 4),
             _floats(n if everything else n[: 3 * count], 3),
-            _rows(c if everything else c[:count], 4),
-            _rows(t if everything else t[:count], 4),
+            _current_or_rows(c, self._color, count, everything),
+            _current_or_rows(t, self._texcoord, count, everything),
         )
         extras = None
         if self.pending_extra is not None:
             extras = VertexExtras.of_rows(self.pending_extra[:count])
             del self.pending_extra[:count]
         if everything:
-            self.pending_position, self.pending_normal, self.pending_color, self.pending_texcoord = [], [], [], []
-            self.pending_extra = None  # what follows has the current values until they change
+            self.pending_position, self.pending_normal = [], []
+            # what follows has the current values until they change
+            self.pending_color = self.pending_texcoord = self.pending_extra = None
         else:
-            del p[: 4 * count], n[: 3 * count], c[:count], t[:count]
+            del p[: 4 * count], n[: 3 * count]
+            for rows in (c, t):
+                if rows is not None:
+                    del rows[:count]
         self._begin_count = max(self._begin_count - count, 0)
         return (*arrays, extras)
 
     def discard(self, count: int) -> None:
         """Forget the last ``count`` pending vertices (a primitive that draws nothing)."""
         if count:
-            del self.pending_position[-4 * count:], self.pending_normal[-3 * count:], self.pending_color[-count:], self.pending_texcoord[-count:]
-            if self.pending_extra is not None:
-                del self.pending_extra[-count:]
+            del self.pending_position[-4 * count:], self.pending_normal[-3 * count:]
+            for rows in (self.pending_color, self.pending_texcoord, self.pending_extra):
+                if rows is not None:
+                    del rows[-count:]
 
     # -- client arrays ---------------------------------------------------------------
     def array_key(self, array: int) -> int | tuple[int, int]:
