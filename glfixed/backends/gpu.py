@@ -23,7 +23,7 @@ import moderngl
 import numpy as np
 
 from glfixed import constants as gl
-from glfixed.backends import runs
+from glfixed.backends import runs, shared_vertices
 from glfixed.backends.gpu_accum import AccumBuffer
 from glfixed.backends.gpu_framebuffer import GpuFramebuffer, both_buffers
 from glfixed.backends.gpu_primitives import PrimitiveStage, needs_primitive_stage
@@ -697,8 +697,14 @@ class GpuBackend:
         return data, np.ascontiguousarray(draw.indices, dtype=np.uint32), layout
 
     def _buffers(self, draw: Draw) -> tuple[moderngl.Buffer, moderngl.Buffer, dict]:
+        """A cached mesh's buffers, each repeated vertex once (:mod:`shared_vertices`);
+        ``"rows"``: each of the draw's vertices' row in the vertex buffer, where shared."""
         data, indices, layout = self._interleaved(draw)
-        return self.ctx.buffer(data), self.ctx.buffer(indices), {"layout": layout}
+        data, indices, rows = shared_vertices.share(data, indices)
+        mesh: dict[Any, Any] = {"layout": layout}
+        if rows is not None:
+            mesh["rows"] = rows
+        return self.ctx.buffer(data), self.ctx.buffer(indices), mesh
 
     def _streamed(self, draw: Draw) -> tuple[moderngl.Buffer, moderngl.Buffer, dict]:
         """Uncached vertex data, written into the stream buffers: orphaning them first
@@ -732,7 +738,7 @@ class GpuBackend:
     def _release_mesh(mesh: tuple[moderngl.Buffer, moderngl.Buffer, dict]) -> None:
         vbo, ibo, vaos = mesh
         for key, vao in vaos.items():
-            if key != "layout":
+            if key not in ("layout", "rows"):
                 vao.release()
         vbo.release()
         ibo.release()
@@ -834,7 +840,8 @@ class GpuBackend:
         self._raster_state = None
         mesh = self._mesh(draw)  # a cached mesh, or the stream buffers: none to release
         vertex_format, attributes = mesh[2].get("layout", (_VERTEX_FORMAT, _VERTEX_ATTRIBUTES))
-        self._primitive_stage.draw(draw, program_defines(draw.state), (mesh[0], vertex_format, *attributes))
+        self._primitive_stage.draw(draw, program_defines(draw.state), (mesh[0], vertex_format, *attributes),
+                                   mesh[2].get("rows"))
 
     def _draw_run(self, batch: list[Draw]) -> None:
         """A run of draws (see :mod:`~glfixed.backends.runs`), one after the other: the

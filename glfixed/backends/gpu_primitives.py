@@ -120,12 +120,16 @@ class PrimitiveStage:
             self._programs[key] = prog
         return prog
 
-    def draw(self, draw: Draw, defines: dict[str, Any], vertices: tuple) -> None:
+    def draw(self, draw: Draw, defines: dict[str, Any], vertices: tuple, rows: np.ndarray | None = None) -> None:
         """Draw ``draw``; ``vertices`` is its vertex buffer as a ModernGL content tuple
-        (buffer, format, attribute names...), as the backend lays it out."""
+        (buffer, format, attribute names...), as the backend lays it out, and ``rows``
+        the buffer row of each of the draw's vertices (None: vertex i is row i)."""
         outputs = varyings(defines)
         lay, inputs = layout(outputs, defines)
-        captured = self._capture(draw, defines, vertices, outputs)
+        count = len(draw.position) if rows is None else int(rows.max()) + 1
+        captured = self._capture(draw, defines, vertices, outputs, count)
+        if rows is not None:
+            captured = captured[rows]
         state = draw.state
         attrs = captured[:, 4:]
         if lay.back_facing is not None:
@@ -142,10 +146,10 @@ class PrimitiveStage:
             self._render(draw, defines, runs, inputs, lay.size)
 
     def _capture(self, draw: Draw, defines: dict[str, Any], vertices: tuple,
-                 outputs: list[tuple[str, int]]) -> np.ndarray:
-        """(N, 4 + attributes) float32: what the vertex stage writes for each vertex."""
+                 outputs: list[tuple[str, int]], n: int) -> np.ndarray:
+        """(n, 4 + attributes) float32: what the vertex stage writes for each of the
+        buffer's first ``n`` rows."""
         prog = self._program(defines, capture=True)
-        n = len(draw.position)
         width = sum(c for _, c in outputs)
         out = self.ctx.buffer(reserve=max(n, 1) * width * 4)
         vao = self.ctx.vertex_array(prog.program, [vertices], skip_errors=True)
