@@ -10,6 +10,7 @@ from glfixed.constants import (
 )
 from glfixed.errors import GLError
 from glfixed.gl._current import gl_command, outside_begin_end, tracker
+from glfixed.gl.list_geometry import compile_calls
 from glfixed.tracker.display_lists import MAX_LIST_NESTING
 
 __all__ = [
@@ -47,7 +48,9 @@ def glNewList(list: int, mode: int) -> None:  # noqa: A002
 
 @outside_begin_end
 def glEndList() -> None:
-    tracker().lists.end()
+    """End the list being recorded; its runs of plain glBegin/glEnd groups are kept as
+    shapes (:mod:`glfixed.gl.list_geometry`)."""
+    tracker().lists.end(compile_calls)
 
 
 @outside_begin_end

@@ -68,10 +68,11 @@ class DisplayLists:
             raise GLError(GL_INVALID_OPERATION, "glNewList inside glNewList/glEndList")
         self.compiling, self.execute, self._buffer = int(name), mode == GL_COMPILE_AND_EXECUTE, []
 
-    def end(self) -> None:
+    def end(self, compile_calls: Callable[[list[Call]], list[Call]] | None = None) -> None:
+        """glEndList; ``compile_calls`` turns the recorded calls into the ones the list keeps."""
         if self.compiling is None:
             raise GLError(GL_INVALID_OPERATION, "glEndList without glNewList")
-        self.lists[self.compiling] = self._buffer
+        self.lists[self.compiling] = self._buffer if compile_calls is None else compile_calls(self._buffer)
         self._highest = max(self._highest, self.compiling)
         self.compiling, self._buffer = None, []
 

@@ -651,7 +651,11 @@ class Tracker(FragmentOps):
             n = len(p.position)
             positions.append(p.position)
             normals.append(p.normal if p.normal is not None else np.tile(np.float32(v.normal), (n, 1)))
-            texcoords.append(p.texcoord if p.texcoord is not None else np.tile(np.float32(v.texcoord[:2]), (n, 1)))
+            # glTexCoord2f's (s, t, 0, 1), or the current four coordinates
+            if p.texcoord is not None:
+                texcoords.append(np.concatenate([p.texcoord, np.tile(np.float32((0.0, 1.0)), (n, 1))], axis=1))
+            else:
+                texcoords.append(np.tile(np.float32(v.texcoord), (n, 1)))
             index, _, edge_flags, restart = self._assembled(p.mode, n, state, None if v.edge_flag else np.zeros(n, bool))
             indices.append(index + np.uint32(offset))
             edges.append(edge_flags)
@@ -662,8 +666,7 @@ class Tracker(FragmentOps):
             return TRIANGLES, empty, empty[:, :3], empty, empty, np.zeros(0, np.uint32), None, None
         position = np.ones((offset, 4), np.float32)
         position[:, :3] = np.concatenate(positions)
-        texcoord = np.tile(np.float32(v.texcoord), (offset, 1))
-        texcoord[:, :2] = np.concatenate(texcoords)
+        texcoord = np.concatenate(texcoords)
         color = np.tile(np.float32(v.color), (offset, 1))
         for a in (position, texcoord, color):
             a.flags.writeable = False
