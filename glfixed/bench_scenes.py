@@ -12,6 +12,8 @@ A :class:`Case` says what one row draws:
 * ``list``: the same sphere compiled once into a display list, ``glCallList`` each frame;
 * ``immediate``: the textbook's ``createSphere(1.0, 40)``, quad strips of
   ``glNormal3f``/``glVertex3f`` calls in Python, each frame;
+* ``listed``: that ``createSphere(1.0, 40)`` compiled once into a display list (the
+  textbook's own use of lists), ``glCallList`` each frame;
 * ``objects``: 64 small spheres (``gluSphere(0.1, 16, 16)``) on an 8x8 grid, each
   in its own ``glPushMatrix``/``glTranslatef``/``glMaterialfv``/``glPopMatrix``.
 
@@ -40,7 +42,7 @@ class Case:
     """
 
     name: str
-    geometry: str  # "sphere", "list", "immediate" or "objects"
+    geometry: str  # "sphere", "list", "immediate", "listed" or "objects"
     lights: int = 1
     per_fragment: bool = False
     change_color: bool = False
@@ -127,10 +129,13 @@ class Scene:
         self.quadric = GLU.gluNewQuadric()
         GLU.gluQuadricNormals(self.quadric, GLU.GLU_SMOOTH)
         self.list = 0
-        if case.geometry == "list":
+        if case.geometry in ("list", "listed"):
             self.list = GL.glGenLists(1)
             GL.glNewList(self.list, GL.GL_COMPILE)
-            GLU.gluSphere(self.quadric, 1.0, 64, 64)
+            if case.geometry == "list":
+                GLU.gluSphere(self.quadric, 1.0, 64, 64)
+            else:
+                create_sphere(GL, 1.0, 40)
             GL.glEndList()
 
     def draw(self) -> None:
@@ -140,7 +145,7 @@ class Scene:
             GL.glLightfv(GL.GL_LIGHT0, GL.GL_DIFFUSE, light_colour(self.frame_no))
         if case.geometry == "sphere":
             GLU.gluSphere(self.quadric, 1.0, 64, 64)
-        elif case.geometry == "list":
+        elif case.geometry in ("list", "listed"):
             GL.glCallList(self.list)
         elif case.geometry == "immediate":
             create_sphere(GL, 1.0, 40)

@@ -94,6 +94,7 @@ ROWS = (
     Row(Case("gluSphere 64x64 each frame, 8 lights", "sphere", 8)),
     Row(Case("display list sphere, 8 lights", "list", 8)),
     Row(Case("createSphere(40) immediate mode, 1 light", "immediate", 1), target_1x1=1.5, target_full=1.5),
+    Row(Case("createSphere(40) in a display list, 1 light", "listed", 1)),
     Row(Case("64 spheres 16x16 + push/translate/material", "objects", 1)),
     Row(Case("per fragment, 1 light (Mesa per vertex)", "sphere", 1, per_fragment=True),
         agree=False, target_1x1=None, target_full=None),
