@@ -170,40 +170,58 @@ def _normalized(v) -> np.ndarray:
     return v / n if n > 0 else v
 
 
-def pack_state(state: RenderState) -> bytes:
+def pack_state(state: RenderState, fixed: np.ndarray | None = None) -> bytes:
     """The FixedState uniform block of ``state`` (std140, float32).
 
     Per-light products are precomputed as Mesa does; the shader forms them itself
-    for the property that COLOR_MATERIAL tracks.
+    for the property that COLOR_MATERIAL tracks.  ``fixed``: :func:`pack_fixed` of a
+    snapshot that differs from ``state`` in material and light colours at most (a
+    derived snapshot's base), kept by the caller: only the colours are packed again.
     """
+    rows = (pack_fixed(state) if fixed is None else fixed).copy()
+    _pack_colours(rows, state)
+    return rows.tobytes()
+
+
+def pack_fixed(state: RenderState) -> np.ndarray:
+    """The block's rows (float32) but the materials' and the lights' (zero there): what
+    a snapshot shares with those derived from it (:meth:`RenderState.with_values`)."""
     rows = np.zeros((BLOCK_ROWS, 4), dtype=np.float64)
-    acs = _rgba(state.light_model_ambient)
-    mats: tuple[MaterialState, MaterialState] = (state.front_material, state.back_material)
-    # (face, emission/ambient/diffuse/specular, rgba)
-    colours = np.array([(m.emission, m.ambient, m.diffuse, m.specular) for m in mats], dtype=np.float64)
-    material_rows = rows[: 2 * _MATERIAL_ROWS].reshape(2, _MATERIAL_ROWS, 4)
-    material_rows[:, :4] = colours
-    material_rows[:, 4] = colours[:, 0] + colours[:, 1] * acs
-    material_rows[:, 5, 0] = (mats[0].shininess, mats[1].shininess)
-    rows[_ROW_SCENE_AMBIENT] = acs
+    rows[_ROW_SCENE_AMBIENT] = _rgba(state.light_model_ambient)
     gpu_units.pack_units(rows, state, _ROW_ENV_COLOR, _ROW_UNIT_PARAMS, _ROW_TEXGEN_OBJECT, _ROW_TEXGEN_EYE)
     rows[_ROW_MISC, 0] = state.bump_scale
     rows[_ROW_MISC, 1] = alpha_ref_fixed(state.alpha_ref)
     rows[_ROW_FOG_PARAMS] = fog_params(state)
     rows[_ROW_FOG_COLOR] = np.clip(_rgba(state.fog_color), 0.0, 1.0)
+    return rows.astype(np.float32)
+
+
+def _pack_colours(rows: np.ndarray, state: RenderState) -> None:
+    """The materials' rows, the enabled lights' rows and products, and the ambient sums
+    (computed in float64, stored as float32 as the rest)."""
+    acs = _rgba(state.light_model_ambient)
+    mats: tuple[MaterialState, MaterialState] = (state.front_material, state.back_material)
+    # (face, emission/ambient/diffuse/specular, rgba)
+    colours = np.array([(m.emission, m.ambient, m.diffuse, m.specular) for m in mats], dtype=np.float64)
+    material_rows = np.empty((2, _MATERIAL_ROWS, 4), dtype=np.float64)
+    material_rows[:, :4] = colours
+    material_rows[:, 4] = colours[:, 0] + colours[:, 1] * acs
+    material_rows[:, 5] = 0.0
+    material_rows[:, 5, 0] = (mats[0].shininess, mats[1].shininess)
+    rows[: 2 * _MATERIAL_ROWS] = material_rows.reshape(-1, 4)
     enabled = [light for light in state.lights if light.enabled][:MAX_LIGHTS]
     if enabled:
         k = len(enabled)
-        light_rows = rows[_ROW_LIGHTS : _ROW_LIGHTS + k * _LIGHT_ROWS].reshape(k, _LIGHT_ROWS, 4)
+        light_rows = np.empty((k, _LIGHT_ROWS, 4), dtype=np.float64)
         light_rows[:, :6] = [_light_rows(light) for light in enabled]
         # the products a_cm a_cli, d_cm d_cli, s_cm s_cli: (light, property, face, rgba)
         products = light_rows[:, 3:6, None, :] * colours[None, :, 1:4, :].transpose(0, 2, 1, 3)
         light_rows[:, 6:12] = products.reshape(k, 6, 4)
+        rows[_ROW_LIGHTS : _ROW_LIGHTS + k * _LIGHT_ROWS] = light_rows.reshape(-1, 4)
         # per-fragment variants add these once instead of light by light (shaders/lighting.glsl)
         plain = [i for i, light in enumerate(enabled) if not light.spot and not light.attenuated]
         if plain:
             rows[_ROW_AMBIENT_SUM : _ROW_AMBIENT_SUM + 2] = products[plain, 0].sum(axis=0)
-    return rows.astype(np.float32).tobytes()
 
 
 @functools.lru_cache(maxsize=64)
@@ -455,6 +473,7 @@ class GpuBackend:
         self.block_cache_size = 256
         self._block_state: tuple[RenderState, moderngl.Buffer] | None = None  # last lookup
         self._derived_blocks: dict[tuple, tuple] = {}  # (base, materials, lights) -> block bytes
+        self._fixed_rows: dict[int, tuple] = {}  # id(base snapshot) -> (base, pack_fixed(base))
         self._bound_block: moderngl.Buffer | None = None
         # uncached vertex data streams through one buffer pair, orphaned before each write
         self._stream: tuple[moderngl.Buffer, moderngl.Buffer, dict] | None = None
@@ -543,7 +562,8 @@ class GpuBackend:
 
     def _block_data(self, state: RenderState) -> bytes:
         """pack_state(state); for a derived snapshot (RenderState.with_values), kept by its
-        base, materials and lights (they determine it), so a recurring one is not packed again."""
+        base, materials and lights (they determine it), so a recurring one is not packed
+        again, and a new one packs only its colours into its base's other rows."""
         base = state.base
         if base is None:
             return pack_state(state)
@@ -552,7 +572,12 @@ class GpuBackend:
         entry = self._derived_blocks.get(key)
         if entry is not None and entry[0] is base and entry[1] is front and entry[2] is back and entry[3] is lights:
             return entry[4]
-        data = pack_state(state)
+        fixed = self._fixed_rows.get(id(base))
+        if fixed is None or fixed[0] is not base:
+            if len(self._fixed_rows) > 64:
+                self._fixed_rows.clear()
+            fixed = self._fixed_rows[id(base)] = (base, pack_fixed(base))  # the base keeps its id
+        data = pack_state(state, fixed[1])
         if len(self._derived_blocks) > 1024:
             self._derived_blocks.clear()
         self._derived_blocks[key] = (base, front, back, lights, data)  # the objects keep their ids
