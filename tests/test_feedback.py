@@ -194,6 +194,37 @@ def textured(gl, glu):
     gl.glEnd()
 
 
+
+def _listed_geometry(gl):
+    """Quads, a quad strip and a fan, for a display list, which glfixed keeps as a shape
+    (glfixed/gl/list_geometry.py): fed back, quads split along b-d as in immediate mode."""
+    gl.glBegin(gl.GL_QUADS)
+    for k, (x, y) in enumerate(((-1.2, -1.0), (0.2, -0.9), (0.1, 0.3), (-1.1, 0.2))):
+        gl.glNormal3f(0.2 * k, 0.1, 1.0)
+        gl.glTexCoord2f(0.25 * k, 0.5)
+        gl.glVertex3f(x, y, 0.1 * k)
+    gl.glEnd()
+    gl.glBegin(gl.GL_QUAD_STRIP)
+    for k in range(6):
+        gl.glNormal3f(0.0, 0.3 * (k % 2), 1.0)
+        gl.glVertex3f(0.3 + 0.3 * (k // 2), -0.5 + 0.8 * (k % 2), -0.2 * (k // 2))
+    gl.glEnd()
+    gl.glBegin(gl.GL_TRIANGLE_FAN)
+    for k in range(5):
+        gl.glVertex3f(-0.4 + 0.5 * math.cos(k), 0.8 + 0.3 * math.sin(k), 0.0)
+    gl.glEnd()
+
+
+def quadric(gl, glu):
+    """gluCylinder's quad strips with texture coordinates, drawn as a shape (Tracker.draw_primitives),
+    fed back as Mesa's GLU feeds back its immediate-mode calls."""
+    _perspective(gl, glu)
+    quadric = glu.gluNewQuadric()
+    glu.gluQuadricTexture(quadric, gl.GL_TRUE)
+    gl.glRotatef(60.0, 1.0, 0.0, 0.0)
+    glu.gluCylinder(quadric, 0.8, 0.5, 1.2, 5, 2)
+    glu.gluDeleteQuadric(quadric)
+
 def pass_through(gl, glu):
     _ortho(gl)
     gl.glPassThrough(1.0)
@@ -423,12 +454,12 @@ def user_clip_planes(gl, glu):
     gl.glEnd()
 
 
-SCENES = {f.__name__: f for f in (all_modes, clipped, lit, culled, textured, pass_through, evaluator_curve,
+SCENES = {f.__name__: f for f in (all_modes, clipped, lit, culled, textured, quadric, pass_through, evaluator_curve,
                                   evaluator_surface, evaluator_attributes, raster_commands, unfilled_polygons,
                                   unfilled_textured, user_clip_planes)}
 #: scenes without GL_LINES-like primitives, whose line tokens must match Mesa's exactly
 OUTLINES_ONLY = {"unfilled_polygons", "unfilled_textured"}
-SCENE_TYPES = {"textured": GL_4D_COLOR_TEXTURE, "evaluator_attributes": GL_4D_COLOR_TEXTURE,
+SCENE_TYPES = {"textured": GL_4D_COLOR_TEXTURE, "quadric": GL_4D_COLOR_TEXTURE, "evaluator_attributes": GL_4D_COLOR_TEXTURE,
                "clipped": GL_4D_COLOR_TEXTURE, "all_modes": GL_3D_COLOR, "lit": GL_3D_COLOR,
                "culled": GL_2D, "pass_through": GL_3D, "evaluator_curve": GL_3D_COLOR,
                "evaluator_surface": GL_3D_COLOR, "raster_commands": GL_4D_COLOR_TEXTURE,
@@ -512,6 +543,34 @@ def test_feedback_matches_mesa(glfixed_context, name):
     if name.startswith("unfilled"):
         tokens = {t for t, _ in expected}
         assert {GL_LINE_RESET_TOKEN, GL_POINT_TOKEN} <= tokens, "the scene feeds back no outline or corner"
+
+
+def test_feedback_of_a_display_list_is_that_of_its_calls(glfixed_context):
+    """Not against Mesa: Mesa 22 crashes calling a display list in GL_FEEDBACK mode.  Its
+    own calls (immediate mode, which matches Mesa above) are the reference."""
+    def run(listed):
+        def scene(gl, glu):
+            _perspective(gl, glu)
+            gl.glEnable(gl.GL_LIGHTING)
+            gl.glEnable(gl.GL_LIGHT0)
+            if listed:
+                name = gl.glGenLists(1)
+                gl.glNewList(name, gl.GL_COMPILE)
+                _listed_geometry(gl)
+                gl.glEndList()
+            buf = gl.glFeedbackBuffer(1 << 12, GL_4D_COLOR_TEXTURE)
+            gl.glRenderMode(gl.GL_FEEDBACK)
+            gl.glCallList(name) if listed else _listed_geometry(gl)
+            gl.glRenderMode(gl.GL_RENDER)
+            return np.array(buf, np.float64)
+
+        return parse(on_glfixed(glfixed_context, scene)[0], GL_4D_COLOR_TEXTURE)
+
+    direct, listed = run(False), run(True)
+    assert sum(t == GL_POLYGON_TOKEN for t, _ in direct) == 2 + 4 + 3
+    assert [t for t, _ in listed] == [t for t, _ in direct]
+    for (_, a), (_, b) in zip(listed, direct):
+        np.testing.assert_array_equal(a, b)
 
 
 # -- GL's rules, by hand --------------------------------------------------------------------------

@@ -117,9 +117,12 @@ def test_display_lists_and_empty_primitives(ctx):
     glEnd()
     glCallList(lst)
     glCallList(lst)
-    (draw,) = _draws(ctx)
-    assert len(draw.position) == 12 and draw.position[0, 0] == 0.0 and draw.position[6, 1] == 0.0
-    np.testing.assert_array_equal(draw.indices[len(draw.indices) // 2:], assemble(GL_QUAD_STRIP, 6, GL_SMOOTH) + 6)
+    # a list's strips are kept as one shape (glfixed/gl/list_geometry.py): a cached draw per call
+    first, second = _draws(ctx)
+    assert first.cache_key is not None and first.cache_key == second.cache_key
+    for draw in (first, second):
+        assert len(draw.position) == 6 and draw.position[0, 0] == 0.0 and draw.position[1, 1] == 1.0
+        np.testing.assert_array_equal(draw.indices, assemble(GL_QUAD_STRIP, 6, GL_SMOOTH))
     assert ctx.tracker.vertices.pending == 0
 
 

@@ -617,7 +617,7 @@ class Tracker(FragmentOps):
         # (the shape, not its ids: hashed by identity, it stands for them while it lives)
         key = (shape, shade == GL_FLAT, v.normal if shape.takes_normal else None, v.texcoord, v.color,
                self.raster[GL_POLYGON_MODE], self.overrides.wireframe, v.edge_flag, self.caps[GL_LINE_STIPPLE],
-               v.extra)
+               v.extra, self.render_modes.drawing)
         entry = self._shape_cache.get(key)
         if entry is None:
             entry = (shape, self._assemble_primitives(primitives, state), object())
@@ -656,7 +656,9 @@ class Tracker(FragmentOps):
                 texcoords.append(np.concatenate([p.texcoord, np.tile(np.float32((0.0, 1.0)), (n, 1))], axis=1))
             else:
                 texcoords.append(np.tile(np.float32(v.texcoord), (n, 1)))
-            index, _, edge_flags, restart = self._assembled(p.mode, n, state, None if v.edge_flag else np.zeros(n, bool))
+            # selection and feedback split quads along b-d, as immediate mode (:meth:`_emit`)
+            index, _, edge_flags, restart = self._assembled(p.mode, n, state, None if v.edge_flag else np.zeros(n, bool),
+                                                            quads_bd=not self.render_modes.drawing)
             indices.append(index + np.uint32(offset))
             edges.append(edge_flags)
             restarts.append(restart)
