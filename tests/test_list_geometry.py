@@ -346,3 +346,42 @@ def test_a_list_drawn_again_reuses_its_upload():
         assert len(meshes) == 1 and ctx.backend._meshes.keys() == meshes.keys()
     finally:
         ctx.release()
+
+
+@pytest.mark.needs("egl")
+def test_a_frame_of_many_lists_assembles_and_uploads_nothing_again(monkeypatch):
+    """More lists than the tracker keeps shapes of (32) and than the backend kept meshes
+    of before (64): each list keeps its own assembly, the backend every upload."""
+    from glfixed.tracker.state import Tracker
+
+    ctx = glfixed.create_context(SIZE, SIZE, backend="egl")
+    try:
+        import glfixed.gl as gl
+
+        _camera(gl)
+        first = gl.glGenLists(100)
+        for i in range(100):
+            gl.glNewList(first + i, gl.GL_COMPILE)
+            gl.glBegin(gl.GL_TRIANGLES)
+            gl.glNormal3f(0.0, 0.0, 1.0)
+            for x, y in ((0.0, 0.0), (0.02, 0.0), (0.0, 0.02 + 0.001 * i)):
+                gl.glVertex3f(x - 1.0 + 0.02 * i, y, 0.0)
+            gl.glEnd()
+            gl.glEndList()
+        assembled = []
+        original = Tracker._assemble_primitives
+        monkeypatch.setattr(Tracker, "_assemble_primitives",
+                            lambda self, *a: assembled.append(1) or original(self, *a))
+
+        def frame() -> tuple[int, int]:
+            before = (len(assembled), ctx.backend.stats["mesh_uploads"])
+            gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+            for i in range(100):
+                gl.glCallList(first + i)
+            ctx.finish()
+            return len(assembled) - before[0], ctx.backend.stats["mesh_uploads"] - before[1]
+
+        assert frame() == (100, 100)
+        assert frame() == (0, 0)
+    finally:
+        ctx.release()

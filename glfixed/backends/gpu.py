@@ -483,13 +483,15 @@ class GpuBackend:
         self._raw_textures: gpu_units.TextureGL | None = None
         self._non_seamless = False  # GL_TEXTURE_CUBE_MAP_SEAMLESS turned off
         self._meshes: OrderedDict[object, tuple[moderngl.Buffer, moderngl.Buffer, dict]] = OrderedDict()
-        self.mesh_cache_size = 64
+        self.mesh_cache_size = 4096  # meshes (GLU/GLUT shapes, display lists, scene meshes) kept uploaded
+        self.mesh_cache_bytes = 256 << 20  # and their vertex and index bytes at most
+        self._mesh_bytes = 0
         self._primitive_stage = PrimitiveStage(self.ctx, self._stage_program, self._bind_program)
         self._clip_distances: int | None = None  # GL_CLIP_DISTANCEi enabled (None: unknown)
         self._accum: AccumBuffer | None = None  # made on first use
         #: counters for tests and profiling
-        self.stats = {"programs_built": 0, "block_writes": 0, "texture_uploads": 0, "draws": 0, "draw_calls": 0,
-                      "runs": 0}
+        self.stats = {"programs_built": 0, "block_writes": 0, "texture_uploads": 0, "mesh_uploads": 0, "draws": 0,
+                      "draw_calls": 0, "runs": 0}
         self._pixels = PixelRects(self)
         self._pixel_programs: dict[tuple[RenderState, int], _Program] = {}
 
@@ -753,9 +755,15 @@ class GpuBackend:
             self._meshes.move_to_end(draw.cache_key)
             return mesh
         mesh = self._buffers(draw)
+        self.stats["mesh_uploads"] += 1
         self._meshes[draw.cache_key] = mesh
-        while len(self._meshes) > self.mesh_cache_size:
+        self._mesh_bytes += mesh[0].size + mesh[1].size
+        # the least recently drawn go first; a frame that draws more meshes than the cache
+        # holds would upload every one of them again each frame
+        while len(self._meshes) > 1 and (len(self._meshes) > self.mesh_cache_size
+                                         or self._mesh_bytes > self.mesh_cache_bytes):
             _, old = self._meshes.popitem(last=False)
+            self._mesh_bytes -= old[0].size + old[1].size
             self._release_mesh(old)
         return mesh
 
@@ -1004,6 +1012,7 @@ class GpuBackend:
         for mesh in self._meshes.values():
             self._release_mesh(mesh)
         self._meshes.clear()
+        self._mesh_bytes = 0
         for prog in self._programs.values():
             prog.release()
         self._programs.clear()

@@ -20,7 +20,7 @@ its glBegin reports GL's error.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from numbers import Real
 
 import numpy as np
@@ -71,6 +71,9 @@ class Geometry:
     calls: tuple[Call, ...]
     last_normal: tuple[float, float, float] | None  # what the run leaves current (None: unchanged)
     last_texcoord: tuple[float, float, float, float] | None
+    #: its assembly and upload key for the current values it was drawn with, kept with the
+    #: list: the tracker's own cache of the last shapes would lose it to a frame of many lists
+    cache: dict = field(default_factory=dict)
 
 
 @gl_command
@@ -81,7 +84,7 @@ def _draw_geometry(geometry: Geometry) -> None:
         for command, args, kwargs in geometry.calls:
             command(*args, **kwargs)
         return
-    t.draw_primitives(geometry.primitives)
+    t.draw_primitives(geometry.primitives, geometry.cache)
     v = t.vertices
     if geometry.last_normal is not None:
         v.normal = geometry.last_normal

@@ -586,12 +586,14 @@ class Tracker(FragmentOps):
             position=position, normal=normal, color=color, texcoord=texcoord,
             vertices_per_primitive=kind, indices=indices))
 
-    def draw_primitives(self, primitives) -> None:
+    def draw_primitives(self, primitives, cache: dict | None = None) -> None:
         """Draw the glBegin/glEnd groups of a :mod:`glfixed.shapes` generator as one batch.
 
         Equivalent to one :meth:`draw_arrays` per group; the assembled arrays
         are kept for the same (immutable, cached) primitives and current
-        values, so a backend may keep their upload too.
+        values, so a backend may keep their upload too: in the tracker's caches
+        of the last shapes drawn, or in ``cache``, a dict the caller keeps with
+        ``primitives`` (a display list's, whatever else a frame draws).
         """
         self.check_outside_begin_end("draw")
         v = self.vertices
@@ -602,7 +604,11 @@ class Tracker(FragmentOps):
         # The same tuple again (a quadric's cached tessellation drawn object after object)
         # is the same shape: a tuple cannot change.
         last = self._last_shape
-        if last is not None and last[0] is primitives:
+        if cache is not None:
+            shape = cache.get(_Shape)
+            if shape is None:
+                shape = cache[_Shape] = _Shape(primitives)
+        elif last is not None and last[0] is primitives:
             shape = last[1]
         else:
             ids = tuple(map(id, primitives))
@@ -618,12 +624,14 @@ class Tracker(FragmentOps):
         key = (shape, shade == GL_FLAT, v.normal if shape.takes_normal else None, v.texcoord, v.color,
                self.raster[GL_POLYGON_MODE], self.overrides.wireframe, v.edge_flag, self.caps[GL_LINE_STIPPLE],
                v.extra, self.render_modes.drawing)
-        entry = self._shape_cache.get(key)
+        entries = self._shape_cache if cache is None else cache
+        entry = entries.get(key)
         if entry is None:
             entry = (shape, self._assemble_primitives(primitives, state), object())
-            self._shape_cache[key] = entry
-            while len(self._shape_cache) > 32:
-                self._shape_cache.pop(next(iter(self._shape_cache)))
+            entries[key] = entry
+            while len(entries) > (32 if cache is None else 8):
+                oldest = next(k for k in entries if k is not _Shape)
+                entries.pop(oldest)
         _, (kind, position, normal, color, texcoord, indices, edge_flags, restart), token = entry
         if len(indices):
             # units 1.. and the GL 1.4 attributes take the current values: part of the key
