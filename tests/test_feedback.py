@@ -558,6 +558,8 @@ def test_feedback_of_a_display_list_is_that_of_its_calls(glfixed_context):
                 gl.glNewList(name, gl.GL_COMPILE)
                 _listed_geometry(gl)
                 gl.glEndList()
+                gl.glCallList(name)  # its first call replays it; from the second it is a shape
+                gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
             buf = gl.glFeedbackBuffer(1 << 12, GL_4D_COLOR_TEXTURE)
             gl.glRenderMode(gl.GL_FEEDBACK)
             gl.glCallList(name) if listed else _listed_geometry(gl)

@@ -115,12 +115,13 @@ def test_display_lists_and_empty_primitives(ctx):
     glVertex3f(0.0, 0.0, 0.0)
     glVertex3f(1.0, 0.0, 0.0)
     glEnd()
-    glCallList(lst)
-    glCallList(lst)
-    # a list's strips are kept as one shape (glfixed/gl/list_geometry.py): a cached draw per call
-    first, second = _draws(ctx)
-    assert first.cache_key is not None and first.cache_key == second.cache_key
-    for draw in (first, second):
+    for _ in range(3):
+        glCallList(lst)
+    # the first call replays the strip (one run, no draw for the empty triangle); from the
+    # second the list keeps it as a shape (glfixed/gl/list_geometry.py): a cached draw per call
+    replayed, second, third = _draws(ctx)
+    assert replayed.cache_key is None and second.cache_key is not None and second.cache_key == third.cache_key
+    for draw in (replayed, second, third):
         assert len(draw.position) == 6 and draw.position[0, 0] == 0.0 and draw.position[1, 1] == 1.0
         np.testing.assert_array_equal(draw.indices, assemble(GL_QUAD_STRIP, 6, GL_SMOOTH))
     assert ctx.tracker.vertices.pending == 0

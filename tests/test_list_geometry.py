@@ -1,7 +1,8 @@
 """Display lists' glBegin/glEnd groups kept as shapes (glfixed/gl/list_geometry.py).
 
 A list must draw what its calls draw: each scene compiles its geometry into a
-list and calls it; the image must match Mesa's own display lists at 1 LSB and
+list and calls it (after a first, unseen call: the first replays the recorded
+calls, the shapes are kept from the second); the image must match Mesa's own display lists at 1 LSB and
 the CPU reference at 2 LSB, and on each backend equal, bit for bit, the image of
 the same calls made directly.  The scenes cover the current-value rules (vertices
 before the list's first glNormal take the normal current at the call; a group
@@ -71,10 +72,21 @@ def _listed(gl, compile_fn, *calls) -> None:
     gl.glNewList(name, gl.GL_COMPILE)
     compile_fn(gl)
     gl.glEndList()
+    _call_unseen(gl, name)
     for before in calls or (lambda gl: None,):
         before(gl)
         gl.glCallList(name)
     gl.glDeleteLists(name, 1)
+
+
+def _call_unseen(gl, name: int) -> None:
+    """Call list ``name`` once, every write masked and the current values kept: glfixed
+    replays a list's first call as recorded and keeps its shapes from the second."""
+    gl.glPushAttrib(gl.GL_CURRENT_BIT | gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    gl.glColorMask(False, False, False, False)
+    gl.glDepthMask(False)
+    gl.glCallList(name)
+    gl.glPopAttrib()
 
 
 def textbook_sphere(gl, glu) -> None:
@@ -257,12 +269,17 @@ def gl():
     ctx.release()
 
 
-def test_the_textbook_sphere_compiles_into_one_call(gl):
+def test_the_textbook_sphere_compiles_into_one_call_at_its_second_call(gl):
     name = gl.glGenLists(1)
     gl.glNewList(name, gl.GL_COMPILE)
     _sphere_strips(gl, 1.0, 12)
     gl.glEndList()
-    calls = glfixed.gl._current.tracker().lists.calls(name)
+    lists = glfixed.gl._current.tracker().lists
+    recorded = list(lists.lists[name])
+    gl.glCallList(name)
+    assert lists.lists[name] == recorded  # called once (a list compiled for each call): as recorded
+    gl.glCallList(name)
+    calls = lists.lists[name]
     assert [c[0] for c in calls] == [list_geometry._draw_geometry]
     geometry = calls[0][1][0]
     assert len(geometry.primitives) == 12 and all(len(p) == 26 for p in geometry.primitives)
@@ -281,6 +298,7 @@ def test_a_list_leaves_its_last_normal_and_texture_coordinates_current(gl):
     gl.glEnd()
     gl.glTexCoord2f(0.75, 0.125)  # between groups
     gl.glEndList()
+    _call_unseen(gl, name)
     gl.glTexCoord4f(0.1, 0.2, 0.3, 0.4)
     gl.glCallList(name)
     np.testing.assert_array_equal(gl.glGetFloatv(gl.GL_CURRENT_NORMAL), np.float32([0.6, 0.8, 0.0]))
@@ -297,6 +315,10 @@ def test_a_list_called_between_begin_and_end_replays_its_calls(gl):
     gl.glVertex2f(0.5, 0.5)
     gl.glEnd()  # ends the caller's primitive
     gl.glEndList()
+    _call_unseen(gl, name)
+    gl.glCallList(name)  # kept as a shape now
+    assert glfixed.gl._current.tracker().lists.lists[name][0][0] is list_geometry._draw_geometry
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT)
     gl.glBegin(gl.GL_TRIANGLES)
     gl.glVertex2f(-0.5, -0.5)
     gl.glCallList(name)
@@ -317,10 +339,11 @@ def test_a_primitive_split_across_two_lists_replays_as_recorded(gl):
     gl.glVertex2f(0.0, 0.5)
     gl.glEnd()
     gl.glEndList()
+    for _ in range(3):
+        gl.glCallList(first)
+        gl.glCallList(second)
     assert all(c[0] is not list_geometry._draw_geometry for n in (first, second)
-               for c in glfixed.gl._current.tracker().lists.calls(n))
-    gl.glCallList(first)
-    gl.glCallList(second)
+               for c in glfixed.gl._current.tracker().lists.lists[n])
     assert gl.glGetError() == gl.GL_NO_ERROR
     assert glfixed.gl._current.current_context().image()[SIZE // 2, SIZE // 2, :3].max() > 200
 
@@ -336,7 +359,8 @@ def test_a_list_drawn_again_reuses_its_upload():
         gl.glNewList(name, gl.GL_COMPILE)
         _sphere_strips(gl, 1.0, 12)
         gl.glEndList()
-        gl.glCallList(name)
+        gl.glCallList(name)  # as recorded
+        gl.glCallList(name)  # kept as a shape from here on
         ctx.finish()
         meshes = dict(ctx.backend._meshes)
         for _ in range(3):
@@ -381,6 +405,7 @@ def test_a_frame_of_many_lists_assembles_and_uploads_nothing_again(monkeypatch):
             ctx.finish()
             return len(assembled) - before[0], ctx.backend.stats["mesh_uploads"] - before[1]
 
+        assert frame() == (0, 0)  # each list's first call: as recorded
         assert frame() == (100, 100)
         assert frame() == (0, 0)
     finally:

@@ -1,9 +1,10 @@
 """Repeated vertices of cached meshes uploaded once (glfixed/backends/shared_vertices.py).
 
-Sharing must not change a pixel: every scene is drawn on two GPU contexts, one
-sharing and one not (``MAX_SHARED`` 0), and the images compared exactly; the
-vertex buffer must have shrunk (each ring of a sphere once, where its two quad
-strips sent it twice).  The scenes cover smooth and flat shading, two-sided
+Sharing must not change a pixel: every scene is drawn for two frames on two GPU
+contexts, one sharing and one not (``MAX_SHARED`` 0), and the images compared
+exactly; the vertex buffer must have shrunk (each ring of a sphere once, where
+its two quad strips sent it twice).  A mesh drawn in one frame only is uploaded
+as it came: the search would cost more than that frame saves.  The scenes cover smooth and flat shading, two-sided
 lighting, texture coordinates that split a pole, a display list drawn twice, and polygons drawn as lines (the primitive stage reads the vertex stage
 of the shared rows back for every vertex of the draw).
 """
@@ -61,6 +62,8 @@ def test_nothing_repeated_or_too_many_vertices_is_left_as_it_came():
 
 
 def _setup(lights: int = 2) -> None:
+    glNormal3f(0.0, 0.0, 1.0)  # the current values a shape leaves: each frame starts from the same
+    glTexCoord4f(0.0, 0.0, 0.0, 1.0)
     glViewport(0, 0, SIZE, SIZE)
     glEnable(GL_DEPTH_TEST)
     glClearColor(0.1, 0.1, 0.1, 1.0)
@@ -125,12 +128,14 @@ SCENES: dict[str, Callable[[], None]] = {
 }
 
 
-def _draw(scene: Callable[[], None]) -> tuple[np.ndarray, list[tuple[int, int]]]:
-    """The image, and (vertices drawn, vertex buffer rows) of each cached mesh."""
+def _draw(scene: Callable[[], None], frames: int = 2) -> tuple[np.ndarray, list[tuple[int, int]]]:
+    """The image of the last of ``frames`` frames of ``scene``, and (vertices drawn, vertex
+    buffer rows) of each cached mesh (shared from the second frame a mesh is drawn in)."""
     ctx = glfixed.create_context(SIZE, SIZE, backend="egl")
     try:
-        scene()
-        image = ctx.image()
+        for _ in range(frames):
+            scene()
+            image = ctx.image()
         meshes = []
         for vbo, _, parts in ctx.backend._meshes.values():
             stride = 4 * sum(int(f[:-1]) for f in parts["layout"][0].split())  # "4f 3f ..." float32
@@ -155,3 +160,9 @@ def test_a_shared_mesh_draws_the_picture_of_the_unshared_one(monkeypatch, name):
     assert vertices == unshared_vertices == unshared_rows
     # every strip after the first sent again the ring its neighbour sent: each ring goes once
     assert rows < 0.6 * vertices
+
+
+@pytest.mark.needs("egl")
+def test_a_mesh_drawn_in_one_frame_only_is_uploaded_as_it_came():
+    _, meshes = _draw(lit_sphere, frames=1)
+    assert len(meshes) == 1 and meshes[0][0] == meshes[0][1]

@@ -69,6 +69,8 @@ _CULL_FACES = {gl.GL_FRONT: "front", gl.GL_BACK: "back", gl.GL_FRONT_AND_BACK: "
 _MODES = {POINTS: moderngl.POINTS, LINES: moderngl.LINES, TRIANGLES: moderngl.TRIANGLES}
 
 _VERTEX_FORMAT = "4f 3f 4f 4f"
+#: what a mesh's dict holds besides its vertex arrays (keyed by program and layout)
+_MESH_FIELDS = ("layout", "rows", "first_frame")
 _VERTEX_ATTRIBUTES = ("in_position", "in_normal", "in_color", "in_texcoord")
 #: GL 3's GL_CLIP_DISTANCE0 is the enum of GL_CLIP_PLANE0; gl_ClipDistance[i] needs it enabled
 GL_CLIP_DISTANCE0 = gl.GL_CLIP_PLANE0
@@ -486,6 +488,7 @@ class GpuBackend:
         self.mesh_cache_size = 4096  # meshes (GLU/GLUT shapes, display lists, scene meshes) kept uploaded
         self.mesh_cache_bytes = 256 << 20  # and their vertex and index bytes at most
         self._mesh_bytes = 0
+        self._frames = 0  # frames executed: a mesh drawn after its first is shared
         self._primitive_stage = PrimitiveStage(self.ctx, self._stage_program, self._bind_program)
         self._clip_distances: int | None = None  # GL_CLIP_DISTANCEi enabled (None: unknown)
         self._accum: AccumBuffer | None = None  # made on first use
@@ -724,14 +727,26 @@ class GpuBackend:
         return data, np.ascontiguousarray(draw.indices, dtype=np.uint32), layout
 
     def _buffers(self, draw: Draw) -> tuple[moderngl.Buffer, moderngl.Buffer, dict]:
-        """A cached mesh's buffers, each repeated vertex once (:mod:`shared_vertices`);
-        ``"rows"``: each of the draw's vertices' row in the vertex buffer, where shared."""
+        """A cached mesh's buffers, as the draw has them; ``"first_frame"``: the frame
+        they were uploaded in (a mesh drawn again in a later one is shared, :meth:`_shared`)."""
+        data, indices, layout = self._interleaved(draw)
+        return self.ctx.buffer(data), self.ctx.buffer(indices), {"layout": layout, "first_frame": self._frames}
+
+    def _shared(self, draw: Draw, mesh: tuple[moderngl.Buffer, moderngl.Buffer, dict]):
+        """The mesh of ``draw``, drawn again after the frame it came in, with each vertex
+        it repeats once (:mod:`shared_vertices`): a one-frame mesh (a render of a file, a
+        display list compiled for each call) never pays for the search.  ``"rows"``: each
+        of the draw's vertices' row in the vertex buffer."""
         data, indices, layout = self._interleaved(draw)
         data, indices, rows = shared_vertices.share(data, indices)
-        mesh: dict[Any, Any] = {"layout": layout}
-        if rows is not None:
-            mesh["rows"] = rows
-        return self.ctx.buffer(data), self.ctx.buffer(indices), mesh
+        del mesh[2]["first_frame"]
+        if rows is None:  # nothing repeats: the buffers as they are
+            return mesh
+        shared = (self.ctx.buffer(data), self.ctx.buffer(indices), {"layout": layout, "rows": rows})
+        self._meshes[draw.cache_key] = shared
+        self._mesh_bytes += shared[0].size + shared[1].size - mesh[0].size - mesh[1].size
+        self._release_mesh(mesh)
+        return shared
 
     def _streamed(self, draw: Draw) -> tuple[moderngl.Buffer, moderngl.Buffer, dict]:
         """Uncached vertex data, written into the stream buffers: orphaning them first
@@ -753,7 +768,8 @@ class GpuBackend:
         mesh = self._meshes.get(draw.cache_key)
         if mesh is not None:
             self._meshes.move_to_end(draw.cache_key)
-            return mesh
+            first_frame = mesh[2].get("first_frame")
+            return mesh if first_frame is None or first_frame == self._frames else self._shared(draw, mesh)
         mesh = self._buffers(draw)
         self.stats["mesh_uploads"] += 1
         self._meshes[draw.cache_key] = mesh
@@ -771,7 +787,7 @@ class GpuBackend:
     def _release_mesh(mesh: tuple[moderngl.Buffer, moderngl.Buffer, dict]) -> None:
         vbo, ibo, vaos = mesh
         for key, vao in vaos.items():
-            if key not in ("layout", "rows"):
+            if key not in _MESH_FIELDS:
                 vao.release()
         vbo.release()
         ibo.release()
@@ -922,6 +938,7 @@ class GpuBackend:
     @_in_context
     def execute(self, frame: Frame) -> None:
         """Run the frame's Clear, Draw, PixelRect and CopyPixels commands, in order."""
+        self._frames += 1
         if self._own_fbo and (frame.width, frame.height) != (self.width, self.height):
             self.resize(frame.width, frame.height)
         for name in frame.deleted_textures:

@@ -2,7 +2,8 @@
 
 A list that holds the textbook's ``createSphere`` replays thousands of
 ``glNormal3f``/``glVertex3f`` calls at every ``glCallList``, each one Python.
-At glEndList each run of groups made only of vertices, normals and texture
+At the list's second glCallList (a list compiled anew for every call is left
+as it is) each run of groups made only of vertices, normals and texture
 coordinates becomes one call that draws them through the path GLU's shapes
 take (:meth:`~glfixed.tracker.state.Tracker.draw_primitives`), whose assembly
 and upload are kept while the current values they take stay the same: as

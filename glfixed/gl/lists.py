@@ -48,9 +48,7 @@ def glNewList(list: int, mode: int) -> None:  # noqa: A002
 
 @outside_begin_end
 def glEndList() -> None:
-    """End the list being recorded; its runs of plain glBegin/glEnd groups are kept as
-    shapes (:mod:`glfixed.gl.list_geometry`)."""
-    tracker().lists.end(compile_calls)
+    tracker().lists.end()
 
 
 @outside_begin_end
@@ -64,7 +62,9 @@ def _run(name: int) -> None:
         return  # GL ignores calls nested deeper than GL_MAX_LIST_NESTING
     lists.depth += 1
     try:
-        for command, args, kwargs in lists.calls(name):
+        # from its second call, a list's runs of plain glBegin/glEnd groups are kept as
+        # shapes (:mod:`glfixed.gl.list_geometry`)
+        for command, args, kwargs in lists.calls(name, compile_calls):
             command(*args, **kwargs)
     finally:
         lists.depth -= 1

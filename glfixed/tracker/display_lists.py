@@ -31,6 +31,7 @@ class DisplayLists:
         self._buffer: list[Call] = []
         self.depth = 0  # glCallList nesting while replaying
         self.base = 0  # glListBase
+        self._called: dict[int, bool] = {}  # called since compiled: once (False), or more and kept (True)
 
     def gen(self, count: int) -> int:
         """glGenLists: the first of ``count`` consecutive unused names (0 if none).
@@ -55,6 +56,7 @@ class DisplayLists:
             raise GLError(GL_INVALID_VALUE, "glDeleteLists: negative range")
         for name in [n for n in self.lists if first <= n < first + count]:  # not the whole range: it may be 2^31
             del self.lists[name]
+            self._called.pop(name, None)
 
     def is_list(self, name: int) -> bool:
         return name in self.lists
@@ -68,11 +70,11 @@ class DisplayLists:
             raise GLError(GL_INVALID_OPERATION, "glNewList inside glNewList/glEndList")
         self.compiling, self.execute, self._buffer = int(name), mode == GL_COMPILE_AND_EXECUTE, []
 
-    def end(self, compile_calls: Callable[[list[Call]], list[Call]] | None = None) -> None:
-        """glEndList; ``compile_calls`` turns the recorded calls into the ones the list keeps."""
+    def end(self) -> None:
         if self.compiling is None:
             raise GLError(GL_INVALID_OPERATION, "glEndList without glNewList")
-        self.lists[self.compiling] = self._buffer if compile_calls is None else compile_calls(self._buffer)
+        self.lists[self.compiling] = self._buffer
+        self._called.pop(self.compiling, None)
         self._highest = max(self._highest, self.compiling)
         self.compiling, self._buffer = None, []
 
@@ -86,6 +88,18 @@ class DisplayLists:
         self._buffer.append((command, args, kwargs or {}))
         return not self.execute
 
-    def calls(self, name: int) -> list[Call]:
-        """The calls of list ``name`` (none for an unknown name, as GL ignores it)."""
-        return self.lists.get(int(name), [])
+    def calls(self, name: int, compile_calls: Callable[[list[Call]], list[Call]] | None = None) -> list[Call]:
+        """The calls of list ``name`` (none for an unknown name, as GL ignores it).  At the
+        list's second call since it was compiled, ``compile_calls`` turns its calls into
+        the ones it keeps: a list compiled anew for each call never pays for that."""
+        name = int(name)
+        calls = self.lists.get(name)
+        if calls is None or compile_calls is None:
+            return calls if calls is not None else []
+        called = self._called.get(name)
+        if called is None:
+            self._called[name] = False
+        elif not called:
+            calls = self.lists[name] = compile_calls(calls)
+            self._called[name] = True
+        return calls
