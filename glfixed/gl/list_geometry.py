@@ -30,6 +30,7 @@ from glfixed.gl import vertices
 from glfixed.gl._current import gl_command, tracker
 from glfixed.shapes import Primitive
 from glfixed.tracker.assembly import VERTICES_PER_PRIMITIVE
+from glfixed.tracker.state import ShapeCache
 
 Call = tuple  # (command, args, kwargs), as display lists record them
 
@@ -72,9 +73,8 @@ class Geometry:
     calls: tuple[Call, ...]
     last_normal: tuple[float, float, float] | None  # what the run leaves current (None: unchanged)
     last_texcoord: tuple[float, float, float, float] | None
-    #: its assembly and upload key for the current values it was drawn with, kept with the
-    #: list: the tracker's own cache of the last shapes would lose it to a frame of many lists
-    cache: dict = field(default_factory=dict)
+    #: its assembly and upload key for the current values it was drawn with, kept with the list
+    cache: ShapeCache = field(default_factory=ShapeCache)
 
 
 @gl_command

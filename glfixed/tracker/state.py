@@ -60,6 +60,17 @@ class _Shape:
                               if last is not None and last.texcoord is not None else None)
 
 
+class ShapeCache:
+    """What :meth:`Tracker.draw_primitives` keeps for one caller's primitives (a display
+    list's run of groups): their shape, and their assembly for each set of current values
+    met (the last eight), kept with the caller instead of in the tracker's caches of the
+    last shapes drawn, which a frame of many lists would cycle through."""
+
+    def __init__(self) -> None:
+        self.shape: _Shape | None = None
+        self.entries: dict[tuple, tuple] = {}
+
+
 class Tracker(FragmentOps):
     """Every piece of state of one GL context, and the commands drawn since the last frame."""
 
@@ -586,14 +597,14 @@ class Tracker(FragmentOps):
             position=position, normal=normal, color=color, texcoord=texcoord,
             vertices_per_primitive=kind, indices=indices))
 
-    def draw_primitives(self, primitives, cache: dict | None = None) -> None:
+    def draw_primitives(self, primitives, cache: ShapeCache | None = None) -> None:
         """Draw the glBegin/glEnd groups of a :mod:`glfixed.shapes` generator as one batch.
 
         Equivalent to one :meth:`draw_arrays` per group; the assembled arrays
         are kept for the same (immutable, cached) primitives and current
         values, so a backend may keep their upload too: in the tracker's caches
-        of the last shapes drawn, or in ``cache``, a dict the caller keeps with
-        ``primitives`` (a display list's, whatever else a frame draws).
+        of the last shapes drawn, or in ``cache``, which the caller keeps with
+        ``primitives``.
         """
         self.check_outside_begin_end("draw")
         v = self.vertices
@@ -605,9 +616,9 @@ class Tracker(FragmentOps):
         # is the same shape: a tuple cannot change.
         last = self._last_shape
         if cache is not None:
-            shape = cache.get(_Shape)
-            if shape is None:
-                shape = cache[_Shape] = _Shape(primitives)
+            if cache.shape is None:
+                cache.shape = _Shape(primitives)
+            shape = cache.shape
         elif last is not None and last[0] is primitives:
             shape = last[1]
         else:
@@ -624,14 +635,13 @@ class Tracker(FragmentOps):
         key = (shape, shade == GL_FLAT, v.normal if shape.takes_normal else None, v.texcoord, v.color,
                self.raster[GL_POLYGON_MODE], self.overrides.wireframe, v.edge_flag, self.caps[GL_LINE_STIPPLE],
                v.extra, self.render_modes.drawing)
-        entries = self._shape_cache if cache is None else cache
+        entries = self._shape_cache if cache is None else cache.entries
         entry = entries.get(key)
         if entry is None:
             entry = (shape, self._assemble_primitives(primitives, state), object())
             entries[key] = entry
             while len(entries) > (32 if cache is None else 8):
-                oldest = next(k for k in entries if k is not _Shape)
-                entries.pop(oldest)
+                entries.pop(next(iter(entries)))
         _, (kind, position, normal, color, texcoord, indices, edge_flags, restart), token = entry
         if len(indices):
             # units 1.. and the GL 1.4 attributes take the current values: part of the key
