@@ -65,13 +65,14 @@ _NO_NORMAL = (0.0, 0.0, 1.0)  # cache key where the current normal cannot matter
 class Primitive:
     """One glBegin(mode) ... glEnd() group: float32 arrays, one row per vertex.
 
-    ``normal`` / ``texcoord`` None: every vertex takes the current value.
+    ``normal`` / ``texcoord`` / ``color`` None: every vertex takes the current value.
     """
 
     mode: int
     position: np.ndarray  # (N, 3) float32
     normal: np.ndarray | None  # (N, 3) float32
     texcoord: np.ndarray | None  # (N, 2) float32
+    color: np.ndarray | None = None  # (N, 4) float32 (a display list's glColor calls)
 
     def __len__(self) -> int:
         return len(self.position)

@@ -2,15 +2,16 @@
 
 A list must draw what its calls draw: each scene compiles its geometry into a
 list and calls it (after a first, unseen call: the first replays the recorded
-calls, the shapes are kept from the second); the image must match Mesa's own display lists at 1 LSB and
-the CPU reference at 2 LSB, and on each backend equal, bit for bit, the image of
-the same calls made directly.  The scenes cover the current-value rules (vertices
-before the list's first glNormal take the normal current at the call; a group
-that mixes the two; texture coordinates with r and q), every primitive kind with
-flat shading, polygons drawn as lines, and groups that must replay as recorded
-(a colour per vertex).  Then what a list leaves current, a list called between
-glBegin and glEnd, a primitive split across two lists, and that a list drawn
-again reuses its upload.
+calls, the shapes are kept from the second); the image must match Mesa's own
+display lists at 1 LSB and the CPU reference at 2 LSB, and on each backend
+equal, bit for bit, the image of the same calls made directly.  The scenes
+cover the current-value rules (vertices before the list's first glNormal take
+the normal current at the call; a group that mixes the two; texture
+coordinates with r and q; colours per vertex, between groups and in bytes,
+with GL_COLOR_MATERIAL), every primitive kind with flat shading and polygons
+drawn as lines.  Then what a list leaves current (the material too), a list
+called between glBegin and glEnd, a primitive split across two lists, and
+that a list drawn again reuses its upload.
 """
 
 from __future__ import annotations
@@ -206,7 +207,8 @@ def polygons_as_lines(gl, glu) -> None:
 
 
 def colour_per_vertex(gl, glu) -> None:
-    """A group with glColor inside replays as recorded, between groups that do not."""
+    """A colour per vertex in one group, none in the others: those take the current colour
+    (the one the call finds, then the one the coloured group left)."""
     _camera(gl, lights=False)
 
     def geometry(gl) -> None:
@@ -227,8 +229,32 @@ def colour_per_vertex(gl, glu) -> None:
     _listed(gl, geometry, lambda gl: gl.glColor3f(0.9, 0.8, 0.2))
 
 
+def colour_material_strips(gl, glu) -> None:
+    """Lit, GL_COLOR_MATERIAL tracking ambient and diffuse: a colour per vertex inside the
+    groups and one between them (the material follows each vertex's colour), in bytes too."""
+    _camera(gl)
+    gl.glEnable(gl.GL_COLOR_MATERIAL)
+    gl.glColorMaterial(gl.GL_FRONT_AND_BACK, gl.GL_AMBIENT_AND_DIFFUSE)
+
+    def geometry(gl) -> None:
+        for band in range(4):
+            gl.glColor3ub(60 * band, 200, 255 - 50 * band)  # between groups
+            gl.glBegin(gl.GL_QUAD_STRIP)
+            for k in range(9):
+                x = -1.0 + 0.25 * k
+                for dy in (0.0, 0.45):
+                    gl.glNormal3f(0.3 * math.sin(k), 0.2 * band - 0.3, 1.0)
+                    if k % 3 == 0:
+                        gl.glColor4f(0.9, 0.1 * k, 0.5, 1.0)  # inside the group
+                    gl.glVertex3f(x, -1.0 + 0.5 * band + dy, 0.1 * math.cos(k))
+            gl.glEnd()
+
+    _listed(gl, geometry, lambda gl: gl.glColor3f(0.2, 0.9, 0.2))
+
+
 SCENES = {
     "textbook-sphere": textbook_sphere,
+    "colour-material-strips": colour_material_strips,
     "current-normal-first": current_normal_first,
     "textured-groups": textured_groups,
     "every-kind-flat": every_kind_flat,
@@ -286,23 +312,31 @@ def test_the_textbook_sphere_compiles_into_one_call_at_its_second_call(gl):
     assert len(geometry.calls) == 12 * (2 + 2 * 26)  # kept for a call between glBegin and glEnd
 
 
-def test_a_list_leaves_its_last_normal_and_texture_coordinates_current(gl):
+def test_a_list_leaves_its_last_normal_texture_coordinates_and_colour_current(gl):
+    gl.glEnable(gl.GL_COLOR_MATERIAL)  # the material follows the colour the list leaves
     name = gl.glGenLists(1)
     gl.glNewList(name, gl.GL_COMPILE)
     gl.glBegin(gl.GL_TRIANGLES)
     for i in range(3):
         gl.glNormal3f(0.0, 0.0, 1.0)
         gl.glTexCoord2f(0.25 * i, 0.5)
+        gl.glColor3f(0.1 * i, 0.5, 0.9)
         gl.glVertex3f(float(i), 0.0, 0.0)
     gl.glNormal3f(0.6, 0.8, 0.0)  # after the last vertex: still current afterwards
     gl.glEnd()
     gl.glTexCoord2f(0.75, 0.125)  # between groups
+    gl.glColor4ub(255, 128, 0, 64)
     gl.glEndList()
     _call_unseen(gl, name)
     gl.glTexCoord4f(0.1, 0.2, 0.3, 0.4)
+    gl.glColor3f(0.0, 0.0, 0.0)
     gl.glCallList(name)
+    assert glfixed.gl._current.tracker().lists.lists[name][0][0] is list_geometry._draw_geometry
     np.testing.assert_array_equal(gl.glGetFloatv(gl.GL_CURRENT_NORMAL), np.float32([0.6, 0.8, 0.0]))
     np.testing.assert_array_equal(gl.glGetFloatv(gl.GL_CURRENT_TEXTURE_COORDS), np.float32([0.75, 0.125, 0.0, 1.0]))
+    colour = np.float32([1.0, 128 / 255, 0.0, 64 / 255])
+    np.testing.assert_array_equal(gl.glGetFloatv(gl.GL_CURRENT_COLOR), colour)
+    np.testing.assert_array_equal(gl.glGetMaterialfv(gl.GL_FRONT, gl.GL_DIFFUSE), colour)
     assert gl.glGetError() == gl.GL_NO_ERROR
 
 

@@ -3,20 +3,23 @@
 A list that holds the textbook's ``createSphere`` replays thousands of
 ``glNormal3f``/``glVertex3f`` calls at every ``glCallList``, each one Python.
 At the list's second glCallList (a list compiled anew for every call is left
-as it is) each run of groups made only of vertices, normals and texture
-coordinates becomes one call that draws them through the path GLU's shapes
-take (:meth:`~glfixed.tracker.state.Tracker.draw_primitives`), whose assembly
-and upload are kept while the current values they take stay the same: as
-Mesa's lists keep their vertices in buffers.
+as it is) each run of groups made only of vertices, normals, texture
+coordinates and colours becomes one call that draws them through the path
+GLU's shapes take (:meth:`~glfixed.tracker.state.Tracker.draw_primitives`),
+whose assembly and upload are kept while the current values they take stay
+the same: as Mesa's lists keep their vertices in buffers.
 
-The run draws what its calls draw.  Each vertex gets the normal and texture
-coordinates GL's current-value rules give it: the run's own last ones, or,
-where none came before in the run, the current ones at the call (a group that
-mixes the two replays as recorded).  After the run the current normal and
-texture coordinates are its last ones.  Any other call ends a run and replays
-as recorded (colours, edge flags, materials, evaluators, a glBegin whose glEnd
-is in another list), as does a run called between glBegin and glEnd, so that
-its glBegin reports GL's error.
+The run draws what its calls draw.  Each vertex gets the normal, texture
+coordinates and colour GL's current-value rules give it: the run's own last
+ones, or, where none came before in the run, the current ones at the call (a
+group that mixes the two replays as recorded).  After the run the current
+values are its last ones.  A colour is only a vertex attribute here: with
+GL_COLOR_MATERIAL the shader takes the tracked material from it, and the
+tracker writes the current colour into the material when GL reads it, as for
+immediate mode.  Any other call ends a run and replays as recorded (edge
+flags, materials, evaluators, a glBegin whose glEnd is in another list), as
+does a run called between glBegin and glEnd, so that its glBegin reports GL's
+error.
 """
 
 from __future__ import annotations
@@ -50,6 +53,9 @@ def _forms(base: str, counts: tuple[int, ...], suffixes: str) -> dict[object, tu
 _VERTEX = _forms("glVertex", (2, 3, 4), "fdis")
 _NORMAL = _forms("glNormal", (3,), "fd")  # integer normals map to [-1, 1]: not these
 _TEXCOORD = _forms("glTexCoord", (1, 2, 3, 4), "fdis")
+_COLOR = _forms("glColor", (3, 4), "fd")
+_COLOR_UB = {getattr(vertices, f"glColor{n}ub{'v' if vector else ''}"): (n, vector)
+             for n in (3, 4) for vector in (False, True)}
 
 
 def _values(args: tuple, kwargs: dict, n: int, vector: bool) -> tuple[float, ...] | None:
@@ -71,8 +77,8 @@ class Geometry:
 
     primitives: tuple[Primitive, ...]
     calls: tuple[Call, ...]
-    last_normal: tuple[float, float, float] | None  # what the run leaves current (None: unchanged)
-    last_texcoord: tuple[float, float, float, float] | None
+    #: what the run leaves current, by attribute (None: unchanged)
+    last: dict[str, tuple[float, ...] | None]
     #: its assembly and upload key for the current values it was drawn with, kept with the list
     cache: ShapeCache = field(default_factory=ShapeCache)
 
@@ -87,21 +93,20 @@ def _draw_geometry(geometry: Geometry) -> None:
         return
     t.draw_primitives(geometry.primitives, geometry.cache)
     v = t.vertices
-    if geometry.last_normal is not None:
-        v.normal = geometry.last_normal
-    if geometry.last_texcoord is not None:
-        v.texcoord = geometry.last_texcoord
+    for attribute, value in geometry.last.items():
+        if value is not None:
+            setattr(v, attribute, value)
 
 
 class _Group:
-    """One glBegin ... glEnd being read: its vertices, each one's normal and texture
-    coordinates (None: the current one at the call, not known yet)."""
+    """One glBegin ... glEnd being read: its vertices, and each one's normal, texture
+    coordinates and colour (None: the current one at the call, not known yet)."""
 
-    def __init__(self, mode: int, normal, texcoord) -> None:
-        self.mode, self.normal, self.texcoord = mode, normal, texcoord
+    def __init__(self, mode: int, current: dict[str, tuple | None]) -> None:
+        self.mode = mode
+        self.current = dict(current)
         self.positions: list[tuple[float, float, float]] = []
-        self.normals: list = []
-        self.texcoords: list = []
+        self.values: dict[str, list] = {attribute: [] for attribute in _ATTRIBUTES}
         self.plain = True  # only calls this module can draw
 
     def read(self, command, args: tuple, kwargs: dict) -> None:
@@ -111,29 +116,51 @@ class _Group:
                 self.plain = False
                 return
             self.positions.append((xyzw + (0.0,))[:3])
-            self.normals.append(self.normal)
-            self.texcoords.append(self.texcoord)
-        elif command in _NORMAL:
-            normal = _values(args, kwargs, *_NORMAL[command])
-            self.plain = self.plain and normal is not None
-            self.normal = normal
-        elif command in _TEXCOORD:
-            self.texcoord = _texcoord(args, kwargs, *_TEXCOORD[command])
-            self.plain = self.plain and self.texcoord is not None
-        else:
+            for attribute, values in self.values.items():
+                values.append(self.current[attribute])
+            return
+        attribute, value = _current_value(command, args, kwargs)
+        if attribute is None or value is None:
             self.plain = False
+        else:
+            self.current[attribute] = value
 
     def primitive(self) -> Primitive | None:
         """The group as a shape primitive; None where its vertices mix known and current values."""
-        normal = _column(self.normals, 3)
-        texcoord = _column(self.texcoords, 2)
-        if normal is False or texcoord is False:
+        columns = {attribute: _column(self.values[attribute], width) for attribute, width in _ATTRIBUTES.items()}
+        if any(c is False for c in columns.values()):
             return None
         position = np.array(self.positions, dtype=np.float32).reshape(-1, 3)
-        for a in (position, normal, texcoord):
+        for a in (position, *columns.values()):
             if a is not None:
                 a.flags.writeable = False
-        return Primitive(self.mode, position, normal, texcoord)
+        return Primitive(self.mode, position, columns["normal"], columns["texcoord"], columns["color"])
+
+
+#: the current values a run gives its vertices, and the columns a shape keeps of each
+_ATTRIBUTES = {"normal": 3, "texcoord": 2, "color": 4}
+
+
+def _current_value(command, args: tuple, kwargs: dict) -> tuple[str | None, tuple | None]:
+    """(the attribute, its new current value) a glNormal, glTexCoord or glColor call sets
+    (the value None where this module cannot keep it); (None, None) for other commands."""
+    if command in _NORMAL:
+        return "normal", _values(args, kwargs, *_NORMAL[command])
+    if command in _TEXCOORD:
+        return "texcoord", _texcoord(args, kwargs, *_TEXCOORD[command])
+    if command in _COLOR:
+        rgba = _values(args, kwargs, *_COLOR[command])
+        return "color", None if rgba is None else (rgba + (1.0,))[:4]
+    if command in _COLOR_UB:
+        n, vector = _COLOR_UB[command]
+        if kwargs or (vector and (len(args) != 1 or not isinstance(args[0], (tuple, list, bytes)))):
+            return "color", None
+        values = tuple(args[0]) if vector else args
+        if len(values) != n or not all(isinstance(x, int) and not isinstance(x, bool) for x in values):
+            return "color", None
+        # a GLubyte keeps the low 8 bits, as glColor3ub does (glfixed.gl.vertices)
+        return "color", (tuple((x & 255) / 255.0 for x in values) + (1.0,))[:4]
+    return None, None
 
 
 def _texcoord(args: tuple, kwargs: dict, n: int, vector: bool) -> tuple[float, float, float, float] | None:
@@ -163,13 +190,12 @@ class _Run:
         self.calls: list[Call] = []
         self.primitives: list[Primitive] = []
         self.kind: int | None = None
-        self.normal = None  # the last normal the run gave (None: none yet)
-        self.texcoord = None
+        #: the last value the run gave each attribute (None: none yet)
+        self.current: dict[str, tuple | None] = dict.fromkeys(_ATTRIBUTES)
 
     def end(self, out: list[Call]) -> None:
         if self.primitives:
-            out.append((_draw_geometry, (Geometry(tuple(self.primitives), tuple(self.calls), self.normal,
-                                                   self.texcoord),), {}))
+            out.append((_draw_geometry, (Geometry(tuple(self.primitives), tuple(self.calls), self.current),), {}))
         else:
             out.extend(self.calls)
         self.__init__()
@@ -194,7 +220,7 @@ def compile_calls(calls: list[Call]) -> list[Call]:
                     run.calls.extend(group_calls)
                     if len(primitive.position):
                         run.primitives.append(primitive)
-                    run.normal, run.texcoord = group.normal, group.texcoord
+                    run.current = group.current
                 group = None
             else:
                 group.read(command, args, kwargs)
@@ -205,14 +231,12 @@ def compile_calls(calls: list[Call]) -> list[Call]:
             if run.kind not in (None, kind):
                 run.end(out)
             run.kind = kind
-            group, group_calls = _Group(int(mode), run.normal, run.texcoord), [call]
+            group, group_calls = _Group(int(mode), run.current), [call]
             continue
-        if command in _NORMAL and (normal := _values(args, kwargs, *_NORMAL[command])) is not None:
+        attribute, value = _current_value(command, args, kwargs)
+        if value is not None:
             run.calls.append(call)
-            run.normal = normal
-        elif command in _TEXCOORD and (texcoord := _texcoord(args, kwargs, *_TEXCOORD[command])) is not None:
-            run.calls.append(call)
-            run.texcoord = texcoord
+            run.current[attribute] = value
         else:
             run.end(out)
             out.append(call)

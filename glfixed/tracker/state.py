@@ -687,7 +687,9 @@ class Tracker(FragmentOps):
         position = np.ones((offset, 4), np.float32)
         position[:, :3] = np.concatenate(positions)
         texcoord = np.concatenate(texcoords)
-        color = np.tile(np.float32(v.color), (offset, 1))
+        color = (np.tile(np.float32(v.color), (offset, 1)) if all(p.color is None for p in primitives)
+                 else np.concatenate([p.color if p.color is not None else np.tile(np.float32(v.color), (len(p), 1))
+                                      for p in primitives]))
         for a in (position, texcoord, color):
             a.flags.writeable = False
         kind = kinds.pop()
