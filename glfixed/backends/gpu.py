@@ -180,7 +180,7 @@ def pack_state(state: RenderState, fixed: np.ndarray | None = None) -> bytes:
     snapshot that differs from ``state`` in material and light colours at most (a
     derived snapshot's base), kept by the caller: only the colours are packed again.
     """
-    rows = (pack_fixed(state) if fixed is None else fixed).copy()
+    rows = pack_fixed(state) if fixed is None else fixed.copy()
     _pack_colours(rows, state)
     return rows.tobytes()
 

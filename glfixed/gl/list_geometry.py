@@ -158,8 +158,7 @@ def _current_value(command, args: tuple, kwargs: dict) -> tuple[str | None, tupl
         values = tuple(args[0]) if vector else args
         if len(values) != n or not all(isinstance(x, int) and not isinstance(x, bool) for x in values):
             return "color", None
-        # a GLubyte keeps the low 8 bits, as glColor3ub does (glfixed.gl.vertices)
-        return "color", (tuple((x & 255) / 255.0 for x in values) + (1.0,))[:4]
+        return "color", vertices.ubyte_color(*values)
     return None, None
 
 

@@ -59,9 +59,14 @@ def _colorv(v) -> None:
     _color(*tuple(v))
 
 
+def ubyte_color(r, g, b, a=255) -> tuple[float, float, float, float]:
+    """glColor*ub's colour: a GLubyte keeps the low 8 bits, as C and PyOpenGL's ctypes
+    pass it (280 -> 24), mapped to [0, 1]."""
+    return (int(r) & 255) / 255.0, (int(g) & 255) / 255.0, (int(b) & 255) / 255.0, (int(a) & 255) / 255.0
+
+
 def _color_ub(r, g, b, a=255) -> None:
-    # a GLubyte keeps the low 8 bits, as C and PyOpenGL's ctypes pass it (280 -> 24)
-    _vertices().color = ((int(r) & 255) / 255.0, (int(g) & 255) / 255.0, (int(b) & 255) / 255.0, (int(a) & 255) / 255.0)
+    _vertices().color = ubyte_color(r, g, b, a)
 
 
 def _color_ubv(v) -> None:
