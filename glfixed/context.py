@@ -13,6 +13,9 @@ from glfixed.tracker.state import Tracker
 
 #: backend names create_context accepts
 BACKENDS = ("auto", "egl", "osmesa", "cpu", "legacy")
+#: glBegin/glEnd vertices after which a context hands its commands to a GPU backend
+#: while the program goes on making more (see :attr:`Context.submit_vertices`)
+SUBMIT_VERTICES = 512
 
 
 class Context:
@@ -29,6 +32,12 @@ class Context:
         #: (a GLUT window opened without GLUT_ALPHA)
         self.alpha = self.config.alpha
         self.tracker = self._new_tracker()
+        # a backend that runs on the calling thread gains nothing from early submission
+        self._submit_vertices = SUBMIT_VERTICES if getattr(backend, "asynchronous", False) else None
+        #: after this many glBegin/glEnd vertices glEnd submits the commands recorded so
+        #: far (:meth:`submit`), so that the GPU draws them while Python computes the next
+        #: ones; None: only flushes, finishes and reads hand commands over
+        self.submit_vertices: int | None = self._submit_vertices
 
     @property
     def accum(self) -> bool:
@@ -56,6 +65,18 @@ class Context:
         deleted = self.tracker.textures.take_deleted()
         if commands or deleted:
             self.backend.execute(Frame(self.width, self.height, commands, deleted_textures=deleted))
+
+    def submit(self) -> None:
+        """Hand the pending commands to the backend and have it start on them now,
+        without waiting (glFlush)."""
+        self.flush()
+        self.backend.flush()
+
+    def hold_commands(self, hold: bool = True) -> None:
+        """While held, commands reach the backend only at a flush, a finish or a read,
+        not early at glEnd: for a caller that reads or edits a whole frame's commands
+        before they are drawn (the viewer's pivot, from its first frame)."""
+        self.submit_vertices = None if hold else self._submit_vertices
 
     def finish(self) -> None:
         """Hand over the pending commands and wait until they have all completed (glFinish)."""

@@ -23,6 +23,7 @@ from glfixed.cli import main
 
 ROOT = Path(__file__).resolve().parent.parent
 CUBE = ROOT / "examples" / "ex7_6_textured_cube.py"
+TWO_BARS = Path(__file__).resolve().parent / "glut_two_bars_program.py"
 
 # A GLUT program whose picture is known: a triangle with its vertex centroid at the
 # origin, seen through glOrtho(-1, 1, -1, 1, 1, 10) from 3 units away, on black.
@@ -124,6 +125,18 @@ def test_glut_depth_turntable_and_elevation(tmp_path):
     assert (back != first[:, ::-1]).sum() <= 40 and first.sum() - 40 <= back.sum() <= first.sum() + 40
     assert render(program, "--turntable", 1, "--elevation", 90, "--out", tmp_path / "up") == 0
     assert not (read(tmp_path / "up" / "triangle_000.png")[..., 3] > 0).any()  # seen from above: edge on
+
+
+@pytest.mark.needs("egl")
+def test_glut_turntable_pivot_is_the_centre_of_the_whole_first_frame(tmp_path):
+    """The pivot is the centroid of all of frame 0's draws (x = 0 between the bars), not
+    of the first bar alone, whose glEnd hands the commands to the GPU early elsewhere."""
+    assert render(TWO_BARS, "--turntable", 2, "--out", tmp_path) == 0
+    first, back = (read(p)[..., 3] > 0 for p in frames_in(tmp_path, TWO_BARS.stem))
+    assert first[:, :20].sum() > 2 * first[:, 20:].sum() > 0  # the tall bar left
+    # half a turn about x = 0: the bars trade sides (about the first bar, x = -0.6,
+    # the short bar would leave the picture)
+    assert (back != first[:, ::-1]).sum() <= 40
 
 
 @pytest.mark.needs("cpu")

@@ -156,6 +156,37 @@ DRAG = textwrap.dedent("""
 """)
 
 
+FIRST_PIVOT = textwrap.dedent("""
+    import sys
+    import glfixed.cli.viewer as v
+    from glfixed.__main__ import main
+
+    plain_swap = v.ViewerHost.swap
+
+    def swap(self, session):
+        plain_swap(self, session)
+        print("PIVOT=", *self.pivot, "HELD=", self.context.submit_vertices is None)
+
+    v.ViewerHost.swap = swap
+    sys.exit(main(["view", sys.argv[1], "--out", sys.argv[2]]))
+""")
+
+
+def test_pivot_is_the_centre_of_the_whole_first_frame(tmp_path, display):
+    """The two bars' first glEnd would hand its commands over early: the viewer holds
+    them until it knows the pivot (x = 0 between the bars, not the first bar's -0.6)."""
+    driver = tmp_path / "pivot.py"
+    driver.write_text(FIRST_PIVOT)
+    out = tmp_path / "v"
+    bars = PROGRAM.parent / "glut_two_bars_program.py"
+    result = run([str(driver), str(bars), str(out)], tmp_path, DISPLAY=display, GLFIXED_GLUT_FRAMES="2",
+                 GLFIXED_GLUT_OUT=str(out))
+    assert result.returncode == 0, result.stderr
+    first, second = [line.split() for line in result.stdout.splitlines() if line.startswith("PIVOT=")][:2]
+    assert np.allclose([float(v) for v in first[1:4]], (0, 0, -3), atol=1e-6)
+    assert first[-1] == second[-1] == "False"  # held for the first frame only
+
+
 def test_orbit_by_mouse_drag_matches_the_expected_view(tmp_path, display):
     driver = tmp_path / "drag.py"
     driver.write_text(DRAG)

@@ -18,9 +18,15 @@ class Backend(Protocol):
     name: str
     width: int
     height: int
+    #: :meth:`execute` may return before the work is done (a GPU's threads do it), so
+    #: commands handed over early overlap with the program making more
+    asynchronous: bool
 
     def execute(self, frame: Frame) -> None:
         """Run the frame's commands, in order, on the framebuffer."""
+
+    def flush(self) -> None:
+        """Start on every command executed so far, without waiting for them (glFlush)."""
 
     def finish(self) -> None:
         """Return once every command executed so far has completed (glFinish)."""

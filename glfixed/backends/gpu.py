@@ -449,6 +449,7 @@ class GpuBackend:
     """
 
     name = "gpu"
+    asynchronous = True
 
     def __init__(self, ctx: moderngl.Context, width: int, height: int,
                  framebuffer: moderngl.Framebuffer | None = None, owns_context: bool = False,
@@ -982,6 +983,12 @@ class GpuBackend:
         if self._accum is not None:
             self._accum.release()
             self._accum = None
+
+    @_in_context
+    def flush(self) -> None:
+        """glFlush: llvmpipe's threads start rasterizing what was executed (until a
+        flush or a read they wait for more)."""
+        self._framebuffer.gl.glFlush()
 
     @_in_context
     def finish(self) -> None:

@@ -93,6 +93,7 @@ _SIGNATURES: dict[str, tuple[Any, tuple]] = {
     "glClear": (None, (_u,)),
     "glDepthRange": (None, (_d, _d)),
     "glSampleCoverage": (None, (_f, _b)),
+    "glFlush": (None, ()),
 }
 
 

@@ -106,6 +106,7 @@ class LegacyBackend:
     """
 
     name = "legacy"
+    asynchronous = False  # execute ends in a glFinish
 
     def __init__(self, width: int, height: int, config: FramebufferConfig | None = None) -> None:
         self.config = config if config is not None else FramebufferConfig()
@@ -156,6 +157,9 @@ class LegacyBackend:
                 else:
                     self._draw(command)
             self.GL.glFinish()
+
+    def flush(self) -> None:
+        """Nothing to start: :meth:`execute` ends in a glFinish."""
 
     def finish(self) -> None:
         """glFinish on the compatibility context (:meth:`execute` already ends with one)."""

@@ -42,6 +42,8 @@ class RecordingContext(Context):
         super().__init__(*args, **kwargs)
         self.recorder = recorder
         self._depth_draw: Draw | None = None
+        if recorder.turntable:
+            self.hold_commands()  # the pivot is the centre of the whole first frame's draws
 
     def flush(self) -> None:
         commands = self.tracker.pending_commands()
@@ -120,6 +122,7 @@ class GlutRecorder:
                 command.modelview = view @ command.modelview
         context.tracker.overrides.view = view
         context.tracker.changed()
+        context.hold_commands(False)
 
     def after_frame(self, context: RecordingContext, paths: dict[str, Path]) -> None:
         self.sink(self.frame, paths)

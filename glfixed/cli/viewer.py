@@ -180,6 +180,8 @@ class ViewerHost(glut.WindowHost):
         self.rect = (0, 0, width, height)
         config = session.framebuffer_config()
         self.context = Context(GpuBackend(ctx, width, height, config=config), "window", width, height, config=config)
+        if self.pivot is None:  # until it is known: the centre of a whole frame's draws
+            self.context.hold_commands()
         self.context.make_current()
         print(HELP, flush=True)
         return self.context
@@ -212,6 +214,7 @@ class ViewerHost(glut.WindowHost):
             tracker = self.context.tracker
             self.pivot = eye_centroid(tracker.pending_commands())
             if self.pivot is not None:
+                self.context.hold_commands(False)
                 self.apply_view()
         super().show(session, swap)
 

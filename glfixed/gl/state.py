@@ -224,8 +224,8 @@ def glGetString(name: int) -> bytes:
 
 @outside_begin_end
 def glFlush() -> None:
-    """Submit the commands issued so far; returns without waiting for them."""
-    current_context().flush()
+    """Submit the commands issued so far and start the GPU on them; returns without waiting."""
+    current_context().submit()
 
 
 @outside_begin_end

@@ -12,7 +12,7 @@ from glfixed.constants import *  # noqa: F403
 from glfixed.errors import GLError, NoCurrentContextError
 from glfixed.gl import _current
 from glfixed.gl._current import _local  # the hot path reads the calling thread's current context itself
-from glfixed.gl._current import gl_command, outside_begin_end, tracker
+from glfixed.gl._current import current_context, gl_command, outside_begin_end, tracker
 from glfixed.tracker.assembly import VERTICES_PER_PRIMITIVE
 from glfixed.tracker.textures import check_allocation
 from glfixed.tracker.vertices import Vertices, normalized_integers
@@ -32,7 +32,11 @@ def glBegin(mode: int) -> None:
 
 @gl_command
 def glEnd() -> None:
-    tracker().end()
+    context = current_context()
+    t = context.tracker
+    t.end()
+    if context.submit_vertices is not None and t.vertices_recorded >= context.submit_vertices:
+        context.submit()  # the GPU draws these while the program computes the next ones
 
 
 def _vertex(x, y, z=0.0, w=1.0) -> None:

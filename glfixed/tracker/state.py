@@ -105,6 +105,9 @@ class Tracker(FragmentOps):
         self.attributes = AttribStack()
         self.client_attributes = ClientAttribStack()
         self.commands: list[Clear | Draw | SwapBuffers] = []
+        #: glBegin/glEnd vertices drawn since the commands were last taken (the Python
+        #: work a GPU could have overlapped: see Context.submit_vertices)
+        self.vertices_recorded = 0
         self._open: list[Draw] = []  # the batch being merged, not yet in commands
         # the open run of glBegin/glEnd primitives: ((state, kind, matrices), [(index array,
         # its first vertex)], [vertex count])
@@ -355,6 +358,8 @@ class Tracker(FragmentOps):
         mode, count = self.vertices.end()
         edge = self.vertices.last_edge_flags
         state = self.render_state()
+        if self.render_modes.drawing:
+            self.vertices_recorded += count
         kind = VERTICES_PER_PRIMITIVE[mode]
         if (not self.render_modes.drawing or (kind == TRIANGLES and state.unfilled)
                 or (kind == LINES and state.line_stipple is not None) or state.texture_units
@@ -750,6 +755,7 @@ class Tracker(FragmentOps):
     def take_commands(self) -> list:
         self._close_batch()
         commands, self.commands = self.commands, []
+        self.vertices_recorded = 0
         return commands
 
     # -- snapshot --------------------------------------------------------------------------

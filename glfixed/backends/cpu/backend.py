@@ -31,6 +31,7 @@ class CpuBackend:
     """
 
     name = "cpu"
+    asynchronous = False  # execute renders before it returns
 
     def __init__(self, width: int, height: int, config: FramebufferConfig | None = None) -> None:
         self.width = width
@@ -79,6 +80,9 @@ class CpuBackend:
                     draw_rect(renderer, rect)
             else:
                 raise TypeError(f"unknown frame command {type(cmd).__name__}")
+
+    def flush(self) -> None:
+        """Nothing to start: :meth:`execute` renders before it returns."""
 
     def finish(self) -> None:
         """Nothing to wait for: :meth:`execute` renders before it returns."""
