@@ -7,6 +7,7 @@ import numpy as np
 from glfixed.constants import *  # noqa: F403
 from glfixed.errors import GLError
 from glfixed.gl._current import current_context, gl_command, outside_begin_end, tracker
+from glfixed.gl.pixels import PYOPENGL_TRANSFER_MODE
 from glfixed.pixel_transfer import transfer_color, transfer_depth
 from glfixed.tracker.accumulation import clear_value
 from glfixed.tracker.textures import check_allocation
@@ -73,14 +74,17 @@ _READ_FORMATS = {GL_RGBA: (0, 1, 2, 3), GL_RGB: (0, 1, 2), GL_BGRA: (2, 1, 0, 3)
 #: glReadPixels types and the numpy type each returns
 _READ_TYPES = {GL_UNSIGNED_BYTE: np.uint8, GL_BYTE: np.int8, GL_UNSIGNED_SHORT: np.uint16, GL_SHORT: np.int16,
                GL_UNSIGNED_INT: np.uint32, GL_INT: np.int32, GL_FLOAT: np.float32}
+_READ_ITEM_SIZES = {type_: np.dtype(dtype).itemsize for type_, dtype in _READ_TYPES.items()}
 #: the types PyOpenGL's glReadPixels makes an array for: it sets the pack state to its own
-#: (alignment 1, no row length or skips) before the call, whether GL then accepts it or not
+#: (alignment 1, no skipped images or image height; row length and skips stay) before the
+#: call, whether GL then accepts it or not
 _PYOPENGL_READ_TYPES = frozenset({
     *_READ_TYPES, GL_DOUBLE, GL_BITMAP, GL_UNSIGNED_BYTE_3_3_2, GL_UNSIGNED_SHORT_4_4_4_4, GL_UNSIGNED_SHORT_5_5_5_1,
     GL_UNSIGNED_INT_8_8_8_8, GL_UNSIGNED_INT_10_10_10_2, GL_UNSIGNED_BYTE_2_3_3_REV, GL_UNSIGNED_SHORT_5_6_5,
     GL_UNSIGNED_SHORT_5_6_5_REV, GL_UNSIGNED_SHORT_4_4_4_4_REV, GL_UNSIGNED_SHORT_1_5_5_5_REV,
     GL_UNSIGNED_INT_8_8_8_8_REV, GL_UNSIGNED_INT_2_10_10_10_REV,
 })
+_PYOPENGL_READ_PACK = {**PYOPENGL_TRANSFER_MODE, GL_PACK_ALIGNMENT: 1, GL_PACK_SKIP_IMAGES: 0, GL_PACK_IMAGE_HEIGHT: 0}
 
 
 @outside_begin_end
@@ -100,25 +104,24 @@ def glReadPixels(x: int, y: int, width: int, height: int, format: int, type: int
     GL_STENCIL_INDEX the stencil buffer (GL_INVALID_OPERATION when there is none).
     ``array`` is not filled in (glfixed always returns a new buffer).
     """
-    from glfixed.gl.pixels import pyopengl_transfer_mode
-
-    t = tracker()
+    context = current_context()
+    t = context.tracker
+    store = t.pixel_store
     if type in _PYOPENGL_READ_TYPES:  # PyOpenGL sets these before GL sees the call (an invalid one too)
-        pyopengl_transfer_mode()
-        t.pixel_store.update({GL_PACK_ALIGNMENT: 1, GL_PACK_SKIP_IMAGES: 0, GL_PACK_IMAGE_HEIGHT: 0})
+        store.update(_PYOPENGL_READ_PACK)
     if width < 0 or height < 0:
         raise GLError(GL_INVALID_VALUE, "glReadPixels: negative size")
-    if format not in _READ_FORMATS and format not in (GL_DEPTH_COMPONENT, GL_STENCIL_INDEX):
+    components = _READ_FORMATS.get(format)
+    if components is None and format not in (GL_DEPTH_COMPONENT, GL_STENCIL_INDEX):
         raise GLError(GL_INVALID_ENUM, f"glReadPixels: format {int(format):#x}")
-    if type not in _READ_TYPES:
+    item_size = _READ_ITEM_SIZES.get(type)
+    if item_size is None:
         raise GLError(GL_INVALID_ENUM, f"glReadPixels: type {int(type):#x} (packed pixel types are not supported)")
     if (format == GL_DEPTH_COMPONENT and not t.config.depth_bits) or (format == GL_STENCIL_INDEX and not t.config.stencil_bits):
         raise GLError(GL_INVALID_OPERATION, "glReadPixels: the framebuffer has no such buffer")
     pixels = t.pixels
-    components = 1 if format in (GL_DEPTH_COMPONENT, GL_STENCIL_INDEX) else len(_READ_FORMATS[format])
-    check_allocation(int(width) * int(height) * components * np.dtype(_READ_TYPES[type]).itemsize,
+    check_allocation(int(width) * int(height) * (1 if components is None else len(components)) * item_size,
                      f"glReadPixels of {width}x{height}")
-    context = current_context()
     x, y, width, height = int(x), int(y), int(width), int(height)
     if format == GL_STENCIL_INDEX:
         # indices are integers, not normalized (GL 2.1 section 4.3.2)
@@ -133,7 +136,7 @@ def glReadPixels(x: int, y: int, width: int, height: int, format: int, type: int
         x1, y1 = min(x + width, context.width), min(y + height, context.height)
         inside = (x0, y0, x1, y1) == (x, y, x + width, y + height) and width > 0 and height > 0
         if (inside and format == GL_RGBA and type == GL_UNSIGNED_BYTE and outputType is bytes
-                and transfer.color_identity and not _spaced()):
+                and transfer.color_identity and not _spaced(store)):
             return context.read_color_bytes((x, y, width, height))  # GL's own bytes, no conversion
         block = np.zeros((height, width, 4), dtype=np.uint8)  # outside the framebuffer reads as 0
         if x1 > x0 and y1 > y0:
@@ -144,9 +147,9 @@ def glReadPixels(x: int, y: int, width: int, height: int, format: int, type: int
     return _client(_from_float(values, _READ_TYPES[type]), type, outputType)
 
 
-def _spaced() -> bool:
-    """Whether GL_PACK_ROW_LENGTH or the skips (which PyOpenGL leaves as they are) space the rows out."""
-    store = tracker().pixel_store
+def _spaced(store: dict) -> bool:
+    """Whether GL_PACK_ROW_LENGTH or the skips (which PyOpenGL leaves as they are) of the
+    pixel store ``store`` space the rows out."""
     return bool(store[GL_PACK_ROW_LENGTH] or store[GL_PACK_SKIP_ROWS] or store[GL_PACK_SKIP_PIXELS])
 
 
@@ -155,7 +158,7 @@ def _client(block: np.ndarray, type_: int, output_type) -> bytes | np.ndarray:
     shape, or, when the row length or skips space the rows out, the whole client memory GL writes
     (flat; the bytes GL does not write are 0; PyOpenGL's own buffer would be too small for it)."""
     height, width, components = block.shape
-    if _spaced():
+    if _spaced(tracker().pixel_store):
         memory = _laid_out(np.ascontiguousarray(block))
         return memory.tobytes() if type_ == GL_UNSIGNED_BYTE and output_type is bytes else memory.view(block.dtype)
     if type_ == GL_UNSIGNED_BYTE and output_type is bytes:
