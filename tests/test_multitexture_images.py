@@ -169,6 +169,7 @@ def test_corpus_program_count_and_numbers_compile_nothing():
     from glfixed.backends.gpu import program_key
 
     ctx = glfixed.create_context(SIZE, SIZE, backend="egl")
+    ctx.hold_commands()  # each scene's draws stay pending until its flush, to be counted
     try:
         g = ms.glfixed_namespace()
         keys, draws = set(), 0

@@ -7,7 +7,6 @@ import numpy as np
 from glfixed.constants import *  # noqa: F403
 from glfixed.errors import GLError
 from glfixed.gl._current import current_context, gl_command, outside_begin_end, tracker
-from glfixed.gl.pixels import PYOPENGL_TRANSFER_MODE
 from glfixed.pixel_transfer import transfer_color, transfer_depth
 from glfixed.tracker.accumulation import clear_value
 from glfixed.tracker.textures import check_allocation
@@ -74,6 +73,9 @@ _READ_FORMATS = {GL_RGBA: (0, 1, 2, 3), GL_RGB: (0, 1, 2), GL_BGRA: (2, 1, 0, 3)
 #: glReadPixels types and the numpy type each returns
 _READ_TYPES = {GL_UNSIGNED_BYTE: np.uint8, GL_BYTE: np.int8, GL_UNSIGNED_SHORT: np.uint16, GL_SHORT: np.int16,
                GL_UNSIGNED_INT: np.uint32, GL_INT: np.int32, GL_FLOAT: np.float32}
+#: the pack state PyOpenGL resets before every pixel read and image upload (its
+#: ``setupDefaultTransferMode``), so a PyOpenGL program never gets byte-swapped reads
+PYOPENGL_TRANSFER_MODE = {GL_PACK_SWAP_BYTES: 0, GL_PACK_LSB_FIRST: 0}
 _READ_ITEM_SIZES = {type_: np.dtype(dtype).itemsize for type_, dtype in _READ_TYPES.items()}
 #: the types PyOpenGL's glReadPixels makes an array for: it sets the pack state to its own
 #: (alignment 1, no skipped images or image height; row length and skips stay) before the

@@ -63,15 +63,10 @@ def to_client_type(values: np.ndarray, type_: int) -> np.ndarray:
     return np.floor(out + 0.5).astype(dtype)  # halves up, as Mesa rounds
 
 
-#: the pack state PyOpenGL resets before every pixel read and image upload (its
-#: ``setupDefaultTransferMode``), so a PyOpenGL program never gets byte-swapped reads
-PYOPENGL_TRANSFER_MODE = {GL_PACK_SWAP_BYTES: 0, GL_PACK_LSB_FIRST: 0}
-
-
 def pyopengl_transfer_mode() -> None:
     """What PyOpenGL does before every pixel read and image upload: GL_PACK_SWAP_BYTES
     and GL_PACK_LSB_FIRST back to 0.  glfixed does the same."""
-    tracker().pixel_store.update(PYOPENGL_TRANSFER_MODE)
+    tracker().pixel_store.update(framebuffer.PYOPENGL_TRANSFER_MODE)
 
 
 def pack_rows(values: np.ndarray) -> bytes:
