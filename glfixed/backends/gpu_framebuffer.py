@@ -408,13 +408,11 @@ class GpuFramebuffer:
         one, or for a multisampled one its resolve twin after a resolving blit."""
         gl = self.gl
         glo = self._storage.glo
-        if buffer is not None:
-            gl.glBindFramebuffer(_READ_FRAMEBUFFER, glo)
+        gl.glBindFramebuffer(_READ_FRAMEBUFFER, glo)
+        if buffer is not None:  # the buffer read, or the blit's source
             gl.glReadBuffer(self._attachment(buffer))
         if self._resolve is None:
-            gl.glBindFramebuffer(_READ_FRAMEBUFFER, glo)
             return glo
-        gl.glBindFramebuffer(_READ_FRAMEBUFFER, glo)
         gl.glBindFramebuffer(_DRAW_FRAMEBUFFER, self._resolve.glo)
         if buffer is not None:
             gl.glDrawBuffers(1, _uints([self._attachment(buffer)]))  # the resolve twin's own
