@@ -143,10 +143,14 @@ def test_submitting_early_draws_the_picture_of_one_submission(name):
     assert early_executes > held_executes >= 1  # the frame really went over in parts
 
 
-def _counting(ctx) -> dict[str, int]:
+@pytest.fixture
+def counted(request):
+    """A context on the backend the test's ``needs`` mark names, and the counts of its
+    backend's ``execute`` and ``flush`` calls."""
+    backend = request.node.get_closest_marker("needs").args[0]
+    ctx = glfixed.create_context(SIZE, SIZE, backend=backend)
     counts = {"execute": 0, "flush": 0}
-    backend = ctx.backend
-    execute, flush = backend.execute, backend.flush
+    execute, flush = ctx.backend.execute, ctx.backend.flush
 
     def counted_execute(frame):
         counts["execute"] += 1
@@ -156,81 +160,64 @@ def _counting(ctx) -> dict[str, int]:
         counts["flush"] += 1
         flush()
 
-    backend.execute, backend.flush = counted_execute, counted_flush
-    return counts
+    ctx.backend.execute, ctx.backend.flush = counted_execute, counted_flush
+    yield ctx, counts
+    ctx.release()
 
 
 @pytest.mark.needs("egl")
-def test_glend_submits_once_the_vertices_recorded_reach_the_limit():
-    ctx = glfixed.create_context(SIZE, SIZE, backend="egl")
-    try:
-        assert ctx.submit_vertices == SUBMIT_VERTICES == 512
-        counts = _counting(ctx)
-        glClear(GL_COLOR_BUFFER_BIT)
-        per_submission = math.ceil(SUBMIT_VERTICES / STRIP)  # 7 strips: 574 vertices
-        for strip in range(1, 2 * per_submission + 3):
-            _band(0.0)
-            submitted = strip // per_submission
-            assert counts == {"execute": submitted, "flush": submitted}, strip
-            assert ctx.tracker.vertices_recorded == STRIP * (strip % per_submission)
-        assert ctx.tracker.commands == [] and ctx.tracker.pending_commands()  # the last 2 strips wait
-        glFlush()  # glFlush hands them over and starts the GPU on them
-        assert counts == {"execute": 3, "flush": 3}
-        assert ctx.tracker.vertices_recorded == 0
-    finally:
-        ctx.release()
+def test_glend_submits_once_the_vertices_recorded_reach_the_limit(counted):
+    ctx, counts = counted
+    assert ctx.submit_vertices == SUBMIT_VERTICES == 512
+    glClear(GL_COLOR_BUFFER_BIT)
+    per_submission = math.ceil(SUBMIT_VERTICES / STRIP)  # 7 strips: 574 vertices
+    for strip in range(1, 2 * per_submission + 3):
+        _band(0.0)
+        submitted = strip // per_submission
+        assert counts == {"execute": submitted, "flush": submitted}, strip
+        assert ctx.tracker.vertices_recorded == STRIP * (strip % per_submission)
+    assert ctx.tracker.commands == [] and ctx.tracker.pending_commands()  # the last 2 strips wait
+    glFlush()  # glFlush hands them over and starts the GPU on them
+    assert counts == {"execute": 3, "flush": 3}
+    assert ctx.tracker.vertices_recorded == 0
 
 
 @pytest.mark.needs("egl")
-def test_held_commands_wait_for_a_read_and_release_resumes_submission():
-    ctx = glfixed.create_context(SIZE, SIZE, backend="egl")
-    try:
-        counts = _counting(ctx)
-        ctx.hold_commands()
-        for _ in range(20):
-            _band(0.0)
-        assert counts["execute"] == 0 and ctx.tracker.vertices_recorded == 20 * STRIP
-        ctx.hold_commands(False)
-        _band(0.0)  # the next glEnd finds more than enough recorded
-        assert counts == {"execute": 1, "flush": 1} and ctx.tracker.vertices_recorded == 0
-    finally:
-        ctx.release()
+def test_held_commands_wait_for_a_read_and_release_resumes_submission(counted):
+    ctx, counts = counted
+    ctx.hold_commands()
+    for _ in range(20):
+        _band(0.0)
+    assert counts["execute"] == 0 and ctx.tracker.vertices_recorded == 20 * STRIP
+    ctx.hold_commands(False)
+    _band(0.0)  # the next glEnd finds more than enough recorded
+    assert counts == {"execute": 1, "flush": 1} and ctx.tracker.vertices_recorded == 0
 
 
 @pytest.mark.needs("egl")
-def test_selection_and_feedback_record_no_vertices_to_submit():
-    ctx = glfixed.create_context(SIZE, SIZE, backend="egl")
-    try:
-        counts = _counting(ctx)
-        glSelectBuffer(64)
-        glRenderMode(GL_SELECT)
-        glInitNames()
-        glPushName(1)
-        for _ in range(20):
-            _band(0.0)
-        assert len(glRenderMode(GL_RENDER)) == 1
-        glFeedbackBuffer(20000, GL_3D)
-        glRenderMode(GL_FEEDBACK)
-        for _ in range(8):  # 656 vertices
-            _band(0.0)
-        assert len(glRenderMode(GL_RENDER)) > 0
-        assert counts["execute"] == 0 and ctx.tracker.vertices_recorded == 0
-    finally:
-        ctx.release()
+def test_selection_and_feedback_record_no_vertices_to_submit(counted):
+    ctx, counts = counted
+    glSelectBuffer(64)
+    glRenderMode(GL_SELECT)
+    glInitNames()
+    glPushName(1)
+    for _ in range(20):
+        _band(0.0)
+    assert len(glRenderMode(GL_RENDER)) == 1
+    glFeedbackBuffer(20000, GL_3D)
+    glRenderMode(GL_FEEDBACK)
+    for _ in range(8):  # 656 vertices
+        _band(0.0)
+    assert len(glRenderMode(GL_RENDER)) > 0
+    assert counts["execute"] == 0 and ctx.tracker.vertices_recorded == 0
 
 
 @pytest.mark.needs("cpu")
-def test_a_backend_on_the_calling_thread_gets_its_commands_at_the_end():
-    ctx = glfixed.create_context(SIZE, SIZE, backend="cpu")
-    try:
-        assert ctx.submit_vertices is None
-        executed = []
-        execute = ctx.backend.execute
-        ctx.backend.execute = lambda frame: (executed.append(frame), execute(frame))[1]
-        for _ in range(20):
-            _band(0.0)
-        assert executed == []
-        ctx.image()
-        assert len(executed) == 1
-    finally:
-        ctx.release()
+def test_a_backend_on_the_calling_thread_gets_its_commands_at_the_end(counted):
+    ctx, counts = counted
+    assert ctx.submit_vertices is None
+    for _ in range(20):
+        _band(0.0)
+    assert counts["execute"] == 0
+    ctx.image()
+    assert counts["execute"] == 1
