@@ -70,7 +70,7 @@ _MODES = {POINTS: moderngl.POINTS, LINES: moderngl.LINES, TRIANGLES: moderngl.TR
 
 _VERTEX_FORMAT = "4f 3f 4f 4f"
 #: what a mesh's dict holds besides its vertex arrays (keyed by program and layout)
-_MESH_FIELDS = ("layout", "rows", "first_frame")
+_MESH_FIELDS = ("layout", "rows", "first_execute")
 _VERTEX_ATTRIBUTES = ("in_position", "in_normal", "in_color", "in_texcoord")
 #: GL 3's GL_CLIP_DISTANCE0 is the enum of GL_CLIP_PLANE0; gl_ClipDistance[i] needs it enabled
 GL_CLIP_DISTANCE0 = gl.GL_CLIP_PLANE0
@@ -489,7 +489,9 @@ class GpuBackend:
         self.mesh_cache_size = 4096  # meshes (GLU/GLUT shapes, display lists, scene meshes) kept uploaded
         self.mesh_cache_bytes = 256 << 20  # and their vertex and index bytes at most
         self._mesh_bytes = 0
-        self._frames = 0  # frames executed: a mesh drawn after its first is shared
+        # frames executed (a frame glEnd hands over early is several): a mesh drawn in a
+        # later one than it came in is shared
+        self._executes = 0
         self._primitive_stage = PrimitiveStage(self.ctx, self._stage_program, self._bind_program)
         self._clip_distances: int | None = None  # GL_CLIP_DISTANCEi enabled (None: unknown)
         self._accum: AccumBuffer | None = None  # made on first use
@@ -728,19 +730,20 @@ class GpuBackend:
         return data, np.ascontiguousarray(draw.indices, dtype=np.uint32), layout
 
     def _buffers(self, draw: Draw) -> tuple[moderngl.Buffer, moderngl.Buffer, dict]:
-        """A cached mesh's buffers, as the draw has them; ``"first_frame"``: the frame
-        they were uploaded in (a mesh drawn again in a later one is shared, :meth:`_shared`)."""
+        """A cached mesh's buffers, as the draw has them; ``"first_execute"``: the
+        :meth:`execute` they were uploaded in (a mesh drawn again in a later one is shared,
+        :meth:`_shared`)."""
         data, indices, layout = self._interleaved(draw)
-        return self.ctx.buffer(data), self.ctx.buffer(indices), {"layout": layout, "first_frame": self._frames}
+        return self.ctx.buffer(data), self.ctx.buffer(indices), {"layout": layout, "first_execute": self._executes}
 
     def _shared(self, draw: Draw, mesh: tuple[moderngl.Buffer, moderngl.Buffer, dict]):
-        """The mesh of ``draw``, drawn again after the frame it came in, with each vertex
+        """The mesh of ``draw``, drawn again after the execute it came in, with each vertex
         it repeats once (:mod:`shared_vertices`): a one-frame mesh (a render of a file, a
         display list compiled for each call) never pays for the search.  ``"rows"``: each
         of the draw's vertices' row in the vertex buffer."""
         data, indices, layout = self._interleaved(draw)
         data, indices, rows = shared_vertices.share(data, indices)
-        del mesh[2]["first_frame"]
+        del mesh[2]["first_execute"]
         if rows is None:  # nothing repeats: the buffers as they are
             return mesh
         shared = (self.ctx.buffer(data), self.ctx.buffer(indices), {"layout": layout, "rows": rows})
@@ -769,8 +772,8 @@ class GpuBackend:
         mesh = self._meshes.get(draw.cache_key)
         if mesh is not None:
             self._meshes.move_to_end(draw.cache_key)
-            first_frame = mesh[2].get("first_frame")
-            return mesh if first_frame is None or first_frame == self._frames else self._shared(draw, mesh)
+            first = mesh[2].get("first_execute")
+            return mesh if first is None or first == self._executes else self._shared(draw, mesh)
         mesh = self._buffers(draw)
         self.stats["mesh_uploads"] += 1
         self._meshes[draw.cache_key] = mesh
@@ -939,7 +942,7 @@ class GpuBackend:
     @_in_context
     def execute(self, frame: Frame) -> None:
         """Run the frame's Clear, Draw, PixelRect and CopyPixels commands, in order."""
-        self._frames += 1
+        self._executes += 1
         if self._own_fbo and (frame.width, frame.height) != (self.width, self.height):
             self.resize(frame.width, frame.height)
         for name in frame.deleted_textures:
