@@ -26,6 +26,8 @@ from glfixed.gl import *  # noqa: F403
 from glfixed.glut.shapes import glutSolidCube, glutSolidSphere
 
 pytestmark = pytest.mark.needs("egl")
+from lit_frame import begin_lit_frame
+
 SIZE = 96
 
 
@@ -40,12 +42,7 @@ def _grid(per_object: Callable[[int, int], None], draw: Callable[[], None], n: i
 
 
 def _setup(lights: int = 1) -> None:
-    glViewport(0, 0, SIZE, SIZE)
-    glEnable(GL_DEPTH_TEST)
-    glClearColor(0.0, 0.0, 0.0, 1.0)
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT)
-    frustum(glfixed.gl, SIZE, SIZE)
-    lights_setup(glfixed.gl, lights)
+    begin_lit_frame(SIZE, lights, (0.0, 0.0, 0.0, 1.0))
 
 
 def materials_scene(lights: int = 1) -> None:

@@ -19,22 +19,19 @@ import numpy as np
 import pytest
 
 import glfixed
-from glfixed.bench_scenes import create_sphere, frustum, lights_setup
+from glfixed.bench_scenes import create_sphere
 from glfixed.context import SUBMIT_VERTICES
 from glfixed.gl import *  # noqa: F403
 from glfixed.testing import assert_images_close
+
+from lit_frame import begin_lit_frame
 
 SIZE = 64
 STRIP = 82  # vertices of a quad strip of 40 quads
 
 
 def _setup(lights: int = 1) -> None:
-    glViewport(0, 0, SIZE, SIZE)
-    glEnable(GL_DEPTH_TEST)
-    glClearColor(0.1, 0.1, 0.2, 1.0)
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT)
-    frustum(glfixed.gl, SIZE, SIZE)
-    lights_setup(glfixed.gl, lights)
+    begin_lit_frame(SIZE, lights, (0.1, 0.1, 0.2, 1.0))
 
 
 def _band(y: float, count: int = STRIP // 2, width: float = 1.6, height: float = 0.12) -> None:
@@ -115,6 +112,24 @@ SCENES: dict[str, Callable[[], None]] = {
 }
 
 
+def _count_calls(ctx) -> dict[str, int]:
+    """From now on, the number of calls of the context's backend's ``execute`` and ``flush``."""
+    counts = {"execute": 0, "flush": 0}
+    backend = ctx.backend
+    execute, flush = backend.execute, backend.flush
+
+    def counted_execute(frame):
+        counts["execute"] += 1
+        execute(frame)
+
+    def counted_flush():
+        counts["flush"] += 1
+        flush()
+
+    backend.execute, backend.flush = counted_execute, counted_flush
+    return counts
+
+
 def _image(scene: Callable[[], None], hold: bool) -> tuple[np.ndarray, int]:
     """The scene's image (two frames, the second read) and how often commands went to
     the backend in the second frame."""
@@ -124,11 +139,10 @@ def _image(scene: Callable[[], None], hold: bool) -> tuple[np.ndarray, int]:
             ctx.hold_commands()
         scene()
         ctx.image()
-        executed = []
-        execute = ctx.backend.execute
-        ctx.backend.execute = lambda frame: (executed.append(frame), execute(frame))[1]
+        counts = _count_calls(ctx)
         scene()
-        return ctx.image(), len(executed)
+        image = ctx.image()
+        return image, counts["execute"]
     finally:
         ctx.release()
 
@@ -149,19 +163,7 @@ def counted(request):
     backend's ``execute`` and ``flush`` calls."""
     backend = request.node.get_closest_marker("needs").args[0]
     ctx = glfixed.create_context(SIZE, SIZE, backend=backend)
-    counts = {"execute": 0, "flush": 0}
-    execute, flush = ctx.backend.execute, ctx.backend.flush
-
-    def counted_execute(frame):
-        counts["execute"] += 1
-        execute(frame)
-
-    def counted_flush():
-        counts["flush"] += 1
-        flush()
-
-    ctx.backend.execute, ctx.backend.flush = counted_execute, counted_flush
-    yield ctx, counts
+    yield ctx, _count_calls(ctx)
     ctx.release()
 
 

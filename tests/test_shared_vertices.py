@@ -19,9 +19,10 @@ import pytest
 import glfixed
 from glfixed import glu
 from glfixed.backends import shared_vertices
-from glfixed.bench_scenes import frustum, lights_setup
 from glfixed.gl import *  # noqa: F403
 from glfixed.glut.shapes import glutSolidTorus
+
+from lit_frame import begin_lit_frame
 
 SIZE = 96
 
@@ -64,12 +65,7 @@ def test_nothing_repeated_or_too_many_vertices_is_left_as_it_came():
 def _setup(lights: int = 2) -> None:
     glNormal3f(0.0, 0.0, 1.0)  # the current values a shape leaves: each frame starts from the same
     glTexCoord4f(0.0, 0.0, 0.0, 1.0)
-    glViewport(0, 0, SIZE, SIZE)
-    glEnable(GL_DEPTH_TEST)
-    glClearColor(0.1, 0.1, 0.1, 1.0)
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT)
-    frustum(glfixed.gl, SIZE, SIZE)
-    lights_setup(glfixed.gl, lights)
+    begin_lit_frame(SIZE, lights, (0.1, 0.1, 0.1, 1.0))
 
 
 def lit_sphere() -> None:
