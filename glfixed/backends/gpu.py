@@ -23,7 +23,7 @@ import moderngl
 import numpy as np
 
 from glfixed import constants as gl
-from glfixed.backends import runs, shared_vertices
+from glfixed.backends import heap, runs, shared_vertices
 from glfixed.backends.gpu_accum import AccumBuffer
 from glfixed.backends.gpu_framebuffer import GpuFramebuffer, both_buffers
 from glfixed.backends.gpu_primitives import PrimitiveStage, needs_primitive_stage
@@ -457,6 +457,7 @@ class GpuBackend:
         self.ctx = ctx
         self.owns_context = owns_context
         self.config = config if config is not None else FramebufferConfig()
+        heap.keep()  # llvmpipe's per-draw vertex buffers would fault in again every frame
         self._setup(width, height, framebuffer)
 
     @_in_context

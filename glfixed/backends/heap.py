@@ -1,0 +1,58 @@
+"""glibc's heap kept between frames: fixed trim and mmap thresholds for the process.
+
+llvmpipe's draw module shades a draw's vertices on the calling thread into a buffer it
+allocates per draw and frees when the frame is flushed.  With glibc's default (dynamic)
+thresholds, that free often leaves enough at the top of the heap for glibc to give it
+back to the kernel, and the next frame faults the same pages in again: for the 64x64
+sphere of ``make bench``, drawn in a process of its own, 200 page faults a frame and
+about a quarter of the main thread's time (``python -m glfixed.cli.bench_alone``).
+Mesa's own fixed function draws gluSphere in 64 small draws and mostly escapes it.
+
+:func:`keep` sets the thresholds glibc's dynamic policy would reach for allocations of
+32 MiB, from the start: allocations below 32 MiB come from the heap, and the heap is
+trimmed once 64 MiB lie free at its top.  A process keeps at most that much memory it
+freed.  ``GLFIXED_KEEP_HEAP=0`` leaves glibc's defaults alone; other C libraries are
+left alone too.
+"""
+
+from __future__ import annotations
+
+import ctypes
+import os
+import platform
+
+#: glibc's ``mallopt`` parameters (malloc.h)
+M_TRIM_THRESHOLD = -1
+M_MMAP_THRESHOLD = -3
+#: glibc's own maximum for the dynamic mmap threshold on 64-bit machines (32 MiB);
+#: the dynamic trim threshold is twice the mmap threshold
+MMAP_THRESHOLD = 32 << 20
+TRIM_THRESHOLD = 2 * MMAP_THRESHOLD
+#: the environment variable that turns this off ("0")
+ENVIRONMENT = "GLFIXED_KEEP_HEAP"
+
+_kept: bool | None = None  # None: not tried yet in this process
+
+
+def _mallopt():
+    """glibc's ``mallopt``, or None on another C library."""
+    if platform.libc_ver()[0] != "glibc":
+        return None
+    try:
+        return ctypes.CDLL(None).mallopt
+    except (OSError, AttributeError):
+        return None
+
+
+def keep() -> bool:
+    """Fix glibc's thresholds for this process (once); True if they are set."""
+    global _kept
+    if _kept is None:
+        _kept = False
+        if os.environ.get(ENVIRONMENT, "1").strip() != "0":
+            mallopt = _mallopt()
+            if mallopt is not None:
+                mallopt.argtypes = (ctypes.c_int, ctypes.c_int)
+                mallopt.restype = ctypes.c_int
+                _kept = bool(mallopt(M_MMAP_THRESHOLD, MMAP_THRESHOLD)) and bool(mallopt(M_TRIM_THRESHOLD, TRIM_THRESHOLD))
+    return _kept
