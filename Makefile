@@ -76,6 +76,7 @@ test-oldest: system-deps
 
 bench: setup
 	$(PYTHON) -m glfixed.cli.bench
+	$(PYTHON) -m glfixed.cli.bench_alone
 	$(PYTHON) -m glfixed.cli.bench_render
 	$(PYTHON) -m glfixed.cli.bench_viewer
 

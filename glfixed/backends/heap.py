@@ -19,7 +19,6 @@ from __future__ import annotations
 
 import ctypes
 import os
-import platform
 
 #: glibc's ``mallopt`` parameters (malloc.h)
 M_TRIM_THRESHOLD = -1
@@ -36,7 +35,10 @@ _kept: bool | None = None  # None: not tried yet in this process
 
 def _mallopt():
     """glibc's ``mallopt``, or None on another C library."""
-    if platform.libc_ver()[0] != "glibc":
+    try:
+        if not (os.confstr("CS_GNU_LIBC_VERSION") or "").startswith("glibc"):
+            return None
+    except (ValueError, OSError, AttributeError):  # no such name: not glibc
         return None
     try:
         return ctypes.CDLL(None).mallopt

@@ -23,6 +23,7 @@ import subprocess
 import sys
 import time
 
+from glfixed.backends import heap
 from glfixed.cli.bench import ROWS, SIZE, GlfixedScene, ratio
 
 #: the sides and the environment each process runs with
@@ -48,7 +49,8 @@ def _child(side: str, row_index: int, full: bool, seconds: float) -> None:
             count += 1
         elapsed = time.perf_counter() - start
         result = {"fps": count / elapsed, "main_us": (time.thread_time() - main) / count * 1e6,
-                  "faults": (resource.getrusage(resource.RUSAGE_SELF).ru_minflt - faults) / count}
+                  "faults": (resource.getrusage(resource.RUSAGE_SELF).ru_minflt - faults) / count,
+                  "heap_kept": bool(heap._kept)}
     finally:
         scene.close()
     print(json.dumps(result))
@@ -64,7 +66,8 @@ def _run(side: str, row_index: int, full: bool, seconds: float) -> dict[str, flo
     return json.loads(done.stdout.strip().splitlines()[-1])
 
 
-def main(argv: list[str] | None = None) -> None:
+def main(argv: list[str] | None = None) -> dict[str, dict[str, list[dict[str, float]]]]:
+    """Print the table; return each row's results by side (one dict per process)."""
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--rounds", type=int, default=5, help="processes per side and row (default 5)")
     parser.add_argument("--seconds", type=float, default=1.0, help="timed seconds per process (default 1)")
@@ -74,7 +77,8 @@ def main(argv: list[str] | None = None) -> None:
     args = parser.parse_args(argv)
     if args.child:
         _child(args.child[0], int(args.child[1]), args.full, args.seconds)
-        return
+        return {}
+    table: dict[str, dict[str, list[dict[str, float]]]] = {}
     names = list(SIDES)
     print(f"{SIZE}x{SIZE}, {'full-frame' if args.full else '1x1'} readback; one process per side and round, "
           f"{args.rounds} rounds of {args.seconds:g} s; medians.  main = main thread's CPU time per frame, "
@@ -88,6 +92,7 @@ def main(argv: list[str] | None = None) -> None:
             order = names[r % len(names):] + names[:r % len(names)]
             for name in order:
                 results[name].append(_run(name, index, args.full, args.seconds))
+        table[row.case.name] = results
         mesa = [x["fps"] for x in results["Mesa FF"]]
         for name in names:
             fps = [x["fps"] for x in results[name]]
@@ -95,6 +100,7 @@ def main(argv: list[str] | None = None) -> None:
             print(f"{row.case.name if name == names[0] else '':46s} {name:15s} {statistics.median(fps):7.1f} "
                   f"{statistics.median(x['main_us'] for x in results[name]):8.0f} "
                   f"{statistics.median(x['faults'] for x in results[name]):7.1f} {value:>6s}", flush=True)
+    return table
 
 
 if __name__ == "__main__":
