@@ -8,9 +8,11 @@ for every kind of light, both faces, texgen planes, fog and the alpha test.
 
 from __future__ import annotations
 
+import numpy as np
 import pytest
 
 import glfixed
+from glfixed.backends import gpu
 from glfixed.backends.gpu import pack_fixed, pack_state
 from glfixed.gl import *  # noqa: F403
 
@@ -59,3 +61,66 @@ def test_a_derived_snapshot_packs_the_bytes_of_a_block_packed_from_nothing(chang
         assert pack_state(derived) != pack_state(base)  # the colours are in the block
     finally:
         ctx.release()
+
+
+def _numpy_colour_rows(state) -> np.ndarray:
+    """The colour rows of the block as a numpy formulation computes them (float64, then
+    float32): materials, then per enabled light its six rows and its six products, and
+    the ambient sums of the lights without spotlight or attenuation."""
+    mats = (state.front_material, state.back_material)
+    acs = np.asarray(state.light_model_ambient, np.float64)
+    colours = np.array([(m.emission, m.ambient, m.diffuse, m.specular) for m in mats], np.float64)
+    rows = np.zeros((gpu.BLOCK_ROWS, 4), np.float64)
+    for f, m in enumerate(mats):
+        rows[6 * f : 6 * f + 4] = colours[f]
+        rows[6 * f + 4] = colours[f, 0] + colours[f, 1] * acs
+        rows[6 * f + 5, 0] = m.shininess
+    enabled = [light for light in state.lights if light.enabled][: gpu.MAX_LIGHTS]
+    ambient_sum = []
+    for i, light in enumerate(enabled):
+        own = np.array(gpu._light_rows(light), np.float64)
+        products = [own[3 + k] * colours[f, 1 + k] for k in range(3) for f in range(2)]
+        rows[gpu._ROW_LIGHTS + 12 * i : gpu._ROW_LIGHTS + 12 * i + 6] = own
+        rows[gpu._ROW_LIGHTS + 12 * i + 6 : gpu._ROW_LIGHTS + 12 * (i + 1)] = products
+        if not light.spot and not light.attenuated:
+            ambient_sum.append(np.array(products[:2]))
+    if ambient_sum:
+        rows[gpu._ROW_AMBIENT_SUM : gpu._ROW_AMBIENT_SUM + 2] = np.sum(ambient_sum, axis=0)
+    return rows.astype(np.float32)
+
+
+def _random_lighting(rng: np.random.Generator) -> None:
+    colour = lambda: tuple(float(x) for x in rng.uniform(-0.5, 2.0, 4))  # noqa: E731
+    glEnable(GL_LIGHTING)
+    glLightModelfv(GL_LIGHT_MODEL_AMBIENT, colour())
+    for face in (GL_FRONT, GL_BACK):
+        for name in (GL_AMBIENT, GL_DIFFUSE, GL_SPECULAR, GL_EMISSION):
+            glMaterialfv(face, name, colour())
+        glMaterialf(face, GL_SHININESS, float(rng.uniform(0.0, 128.0)))
+    for i in range(8):
+        light = GL_LIGHT0 + i
+        if rng.random() < 0.6:
+            glEnable(light)
+        for name in (GL_AMBIENT, GL_DIFFUSE, GL_SPECULAR):
+            glLightfv(light, name, colour())
+        kind = rng.integers(3)
+        glLightfv(light, GL_POSITION, (*(float(x) for x in rng.uniform(-3, 3, 3)), 0.0 if kind == 0 else 1.0))
+        if kind == 2:
+            glLightf(light, GL_SPOT_CUTOFF, float(rng.uniform(5.0, 90.0)))
+        if rng.random() < 0.3:
+            glLightf(light, GL_QUADRATIC_ATTENUATION, float(rng.uniform(0.0, 1.0)))
+
+
+def test_the_colour_rows_are_those_of_a_numpy_formulation_to_the_bit():
+    rng = np.random.default_rng(7)
+    for trial in range(40):
+        ctx = glfixed.create_context(8, 8, backend="cpu")
+        try:
+            _random_lighting(rng)
+            state = ctx.tracker.render_state()
+            rows = np.frombuffer(pack_state(state), np.float32).reshape(-1, 4)
+            expected = _numpy_colour_rows(state)
+            colour_rows = np.r_[0:12, gpu._ROW_LIGHTS : gpu._ROW_LIGHTS + 96, gpu._ROW_AMBIENT_SUM : gpu._ROW_AMBIENT_SUM + 2]
+            assert rows[colour_rows].tobytes() == expected[colour_rows].tobytes(), f"trial {trial}"
+        finally:
+            ctx.release()

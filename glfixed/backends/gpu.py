@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import functools
 import math
+from array import array
 from collections import OrderedDict
 from typing import Any
 
@@ -172,7 +173,7 @@ def _normalized(v) -> np.ndarray:
     return v / n if n > 0 else v
 
 
-def pack_state(state: RenderState, fixed: np.ndarray | None = None) -> bytes:
+def pack_state(state: RenderState, fixed: bytes | None = None) -> bytes:
     """The FixedState uniform block of ``state`` (std140, float32).
 
     Per-light products are precomputed as Mesa does; the shader forms them itself
@@ -180,14 +181,14 @@ def pack_state(state: RenderState, fixed: np.ndarray | None = None) -> bytes:
     snapshot that differs from ``state`` in material and light colours at most (a
     derived snapshot's base), kept by the caller: only the colours are packed again.
     """
-    rows = pack_fixed(state) if fixed is None else fixed.copy()
-    _pack_colours(rows, state)
-    return rows.tobytes()
+    block = bytearray(pack_fixed(state) if fixed is None else fixed)
+    _pack_colours(block, state)
+    return bytes(block)
 
 
-def pack_fixed(state: RenderState) -> np.ndarray:
-    """The block's rows (float32) but the materials' and the lights' (zero there): what
-    a snapshot shares with those derived from it (:meth:`RenderState.with_values`)."""
+def pack_fixed(state: RenderState) -> bytes:
+    """The block but the materials' and the lights' rows (zero there): what a snapshot
+    shares with those derived from it (:meth:`RenderState.with_values`)."""
     rows = np.zeros((BLOCK_ROWS, 4), dtype=np.float64)
     rows[_ROW_SCENE_AMBIENT] = _rgba(state.light_model_ambient)
     gpu_units.pack_units(rows, state, _ROW_ENV_COLOR, _ROW_UNIT_PARAMS, _ROW_TEXGEN_OBJECT, _ROW_TEXGEN_EYE)
@@ -195,35 +196,65 @@ def pack_fixed(state: RenderState) -> np.ndarray:
     rows[_ROW_MISC, 1] = alpha_ref_fixed(state.alpha_ref)
     rows[_ROW_FOG_PARAMS] = fog_params(state)
     rows[_ROW_FOG_COLOR] = np.clip(_rgba(state.fog_color), 0.0, 1.0)
-    return rows.astype(np.float32)
+    return rows.astype(np.float32).tobytes()
 
 
-def _pack_colours(rows: np.ndarray, state: RenderState) -> None:
-    """The materials' rows, the enabled lights' rows and products, and the ambient sums
-    (computed in float64, stored as float32 as the rest)."""
-    acs = _rgba(state.light_model_ambient)
-    mats: tuple[MaterialState, MaterialState] = (state.front_material, state.back_material)
-    # (face, emission/ambient/diffuse/specular, rgba)
-    colours = np.array([(m.emission, m.ambient, m.diffuse, m.specular) for m in mats], dtype=np.float64)
-    material_rows = np.empty((2, _MATERIAL_ROWS, 4), dtype=np.float64)
-    material_rows[:, :4] = colours
-    material_rows[:, 4] = colours[:, 0] + colours[:, 1] * acs
-    material_rows[:, 5] = 0.0
-    material_rows[:, 5, 0] = (mats[0].shininess, mats[1].shininess)
-    rows[: 2 * _MATERIAL_ROWS] = material_rows.reshape(-1, 4)
+def _pack_colours(block: bytearray, state: RenderState) -> None:
+    """Write the materials' rows, the enabled lights' rows and products and the ambient
+    sums into ``block``: computed in float64, stored as float32 as the rest.
+
+    Plain Python floats: a frame that changes a colour packs these rows again, and for
+    a few dozen numbers numpy's per-call cost is most of the time (the arithmetic is
+    the same IEEE double arithmetic, rounded to float32 the same way)."""
+    acs = state.light_model_ambient
+    front, back = state.front_material, state.back_material
+    values: list[float] = []
+    for m in (front, back):
+        values += (*m.emission, *m.ambient, *m.diffuse, *m.specular)
+        values += [e + a * s for e, a, s in zip(m.emission, m.ambient, acs)]  # e_cm + a_cm a_cs
+        values += (m.shininess, 0.0, 0.0, 0.0)
+    block[: 2 * _MATERIAL_ROWS * 16] = array("f", values).tobytes()
     enabled = [light for light in state.lights if light.enabled][:MAX_LIGHTS]
-    if enabled:
-        k = len(enabled)
-        light_rows = np.empty((k, _LIGHT_ROWS, 4), dtype=np.float64)
-        light_rows[:, :6] = [_light_rows(light) for light in enabled]
-        # the products a_cm a_cli, d_cm d_cli, s_cm s_cli: (light, property, face, rgba)
-        products = light_rows[:, 3:6, None, :] * colours[None, :, 1:4, :].transpose(0, 2, 1, 3)
-        light_rows[:, 6:12] = products.reshape(k, 6, 4)
-        rows[_ROW_LIGHTS : _ROW_LIGHTS + k * _LIGHT_ROWS] = light_rows.reshape(-1, 4)
-        # per-fragment variants add these once instead of light by light (shaders/lighting.glsl)
-        plain = [i for i, light in enumerate(enabled) if not light.spot and not light.attenuated]
-        if plain:
-            rows[_ROW_AMBIENT_SUM : _ROW_AMBIENT_SUM + 2] = products[plain, 0].sum(axis=0)
+    if not enabled:
+        return
+    values = []
+    ambient_sum: list[float] | None = None
+    for light in enabled:
+        rows, ambient = _light_values(light, front, back)
+        values += rows
+        if ambient is not None:  # per-fragment variants add these once (shaders/lighting.glsl)
+            ambient_sum = ambient if ambient_sum is None else [x + y for x, y in zip(ambient_sum, ambient)]
+    start = _ROW_LIGHTS * 16
+    block[start : start + len(values) * 4] = array("f", values).tobytes()
+    if ambient_sum is not None:
+        start = _ROW_AMBIENT_SUM * 16
+        block[start : start + 32] = array("f", ambient_sum).tobytes()
+
+
+#: (id(light), id(front), id(back)) -> (light, front, back, rows): snapshots share the
+#: LightState and MaterialState objects that did not change, so this finds the lights of a
+#: frame that changed another light's colour without hashing their fields
+_light_values_cache: dict[tuple[int, int, int], tuple] = {}
+
+
+def _light_values(light: LightState, front: MaterialState, back: MaterialState) -> tuple[list[float], list[float] | None]:
+    """One light's twelve block rows (its six, then the products a_cm a_cli, d_cm d_cli,
+    s_cm s_cli for the front and the back material), and its ambient products (front,
+    back) when it has no spotlight or attenuation (else None)."""
+    key = (id(light), id(front), id(back))
+    entry = _light_values_cache.get(key)
+    if entry is not None and entry[0] is light and entry[1] is front and entry[2] is back:
+        return entry[3]
+    own = _light_rows(light)
+    rows = [x for row in own for x in row]
+    for colour, prop in ((own[3], "ambient"), (own[4], "diffuse"), (own[5], "specular")):
+        for m in (front, back):
+            rows += [lc * mc for lc, mc in zip(colour, getattr(m, prop))]
+    ambient = None if light.spot or light.attenuated else rows[24:32]
+    if len(_light_values_cache) > 256:
+        _light_values_cache.clear()
+    _light_values_cache[key] = (light, front, back, (rows, ambient))  # the objects keep their ids
+    return rows, ambient
 
 
 @functools.lru_cache(maxsize=64)
