@@ -35,15 +35,18 @@ def test_glfixed_and_mesa_draw_the_same_picture(case: Case):
 def test_the_floor_draws_the_sphere_the_full_readback_returns_the_frame():
     from glfixed.backends.floor_bench import FloorSphere
 
-    floor = FloorSphere(64, 64)
+    floor, depth_only = FloorSphere(64, 64), FloorSphere(64, 64, stencil=False)
     try:
         pixel, frame = floor.frame(), floor.frame(full=True)
         assert len(pixel) == 4 and len(frame) == 64 * 64 * 4
         assert pixel[3] == 255 and pixel[:3] != b"\0\0\0"  # the sphere covers the centre
+        # glfixed's buffers (packed depth-stencil) or a depth-only one: the same picture
+        assert depth_only.frame(full=True) == frame
         rates = alternate({"floor": floor.frame}, seconds=0.05, rounds=2, warmup=1)
         assert len(rates["floor"]) == 2 and min(rates["floor"]) > 0
     finally:
         floor.close()
+        depth_only.close()
 
 
 @pytest.mark.needs("egl")

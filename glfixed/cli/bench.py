@@ -6,8 +6,9 @@ The scenes are :mod:`glfixed.bench_scenes`: the same set-up and drawing code
 drives ``glfixed.gl`` and PyOpenGL on a compatibility context (Mesa's fixed
 function, :mod:`glfixed.backends.legacy_bench`), so both draw the same picture; the
 run checks that their images agree at 1 LSB.  The floor row draws the sphere's
-triangles with the smallest hand-written moderngl program
-(:mod:`glfixed.backends.floor_bench`): what llvmpipe alone costs.
+triangles with the smallest hand-written moderngl program into glfixed's own buffers
+(:mod:`glfixed.backends.floor_bench`): what llvmpipe alone costs; beside it, with no
+target, the same program on a depth-only buffer (the floor before 2026-12-15).
 
 The machine is shared and noisy, so the sides of a row are timed in alternating
 short batches within one process (the order flips every round) and the table
@@ -269,14 +270,16 @@ def run_row(row: Row, seconds: float, rounds: int) -> list[str]:
     ours = GlfixedScene(row.case, SIZE, SIZE)
     mesa = MesaScene(row.case, SIZE, SIZE)
     floor = FloorSphere(SIZE, SIZE) if row.floor else None
+    depth_only = FloorSphere(SIZE, SIZE, stencil=False) if row.floor else None
     lines = []
     try:
         agree = images_agree(ours, mesa) if row.agree else "n/a"
         for readback in READBACKS:
             full = readback == "full"
             sides = {"glfixed": lambda: ours.frame(full), "mesa": lambda: mesa.frame(full)}
-            if floor is not None:
+            if floor is not None and depth_only is not None:
                 sides["floor"] = lambda: floor.frame(full)
+                sides["depth only"] = lambda: depth_only.frame(full)
             cpu: dict[str, list[float]] = {}
             rates = alternate(sides, seconds, rounds, cpu=cpu)
             target_value = row.target_1x1 if readback == "1x1" else row.target_full
@@ -293,11 +296,18 @@ def run_row(row: Row, seconds: float, rounds: int) -> list[str]:
                                    statistics.median(rates["floor"]), statistics.median(rates["mesa"]),
                                    ratio(rates["floor"], rates["mesa"]), "", _verdict(floor_target, to_floor),
                                    ratio(cpu["floor"], cpu["mesa"]), quartiles(rates["glfixed"], rates["floor"])))
+                lines.append(_line("  the floor on a depth-only buffer (no target)", readback,
+                                   statistics.median(rates["depth only"]), statistics.median(rates["mesa"]),
+                                   ratio(rates["depth only"], rates["mesa"]), "",
+                                   f"glfixed/this {ratio(rates['glfixed'], rates['depth only']):.2f}",
+                                   ratio(cpu["depth only"], cpu["mesa"]),
+                                   quartiles(rates["glfixed"], rates["depth only"])))
     finally:
         ours.close()
         mesa.close()
-        if floor is not None:
-            floor.close()
+        for program in (floor, depth_only):
+            if program is not None:
+                program.close()
     return lines
 
 
