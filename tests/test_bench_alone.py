@@ -18,6 +18,6 @@ def test_each_side_runs_in_its_own_process_with_its_heap(capsys):
         (run,) = runs
         assert run["fps"] > 0 and run["main_us"] > 0 and run["faults"] >= 0
         # only glfixed's own process fixes the thresholds (on glibc): Mesa's makes no glfixed context
-        assert run["heap_kept"] == (side == "glfixed" and heap._mallopt() is not None), side
+        assert run["heap_kept"] == (side == "glfixed" and heap.available()), side
     out = capsys.readouterr().out
     assert "gluSphere 64x64 each frame, 1 light" in out and "glibc defaults" in out

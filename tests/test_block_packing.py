@@ -120,7 +120,8 @@ def test_the_colour_rows_are_those_of_a_numpy_formulation_to_the_bit():
             state = ctx.tracker.render_state()
             rows = np.frombuffer(pack_state(state), np.float32).reshape(-1, 4)
             expected = _numpy_colour_rows(state)
-            colour_rows = np.r_[0:12, gpu._ROW_LIGHTS : gpu._ROW_LIGHTS + 96, gpu._ROW_AMBIENT_SUM : gpu._ROW_AMBIENT_SUM + 2]
+            colour_rows = np.r_[0:12, gpu._ROW_LIGHTS : gpu._ROW_LIGHTS + 96,
+                                gpu._ROW_AMBIENT_SUM : gpu._ROW_AMBIENT_SUM + 2]
             assert rows[colour_rows].tobytes() == expected[colour_rows].tobytes(), f"trial {trial}"
         finally:
             ctx.release()

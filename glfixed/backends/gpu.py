@@ -203,9 +203,10 @@ def _pack_colours(block: bytearray, state: RenderState) -> None:
     """Write the materials' rows, the enabled lights' rows and products and the ambient
     sums into ``block``: computed in float64, stored as float32 as the rest.
 
-    Plain Python floats: a frame that changes a colour packs these rows again, and for
-    a few dozen numbers numpy's per-call cost is most of the time (the arithmetic is
-    the same IEEE double arithmetic, rounded to float32 the same way)."""
+    Plain Python floats (the state's colours are floats, as the tracker and the lab's
+    overrides make them): a frame that changes a colour packs these rows again, and for
+    a few dozen numbers numpy's per-call cost is most of the time.  The arithmetic is
+    the same IEEE double arithmetic, rounded to float32 the same way."""
     acs = state.light_model_ambient
     front, back = state.front_material, state.back_material
     values: list[float] = []
@@ -231,13 +232,14 @@ def _pack_colours(block: bytearray, state: RenderState) -> None:
         block[start : start + 32] = array("f", ambient_sum).tobytes()
 
 
-#: (id(light), id(front), id(back)) -> (light, front, back, rows): snapshots share the
-#: LightState and MaterialState objects that did not change, so this finds the lights of a
-#: frame that changed another light's colour without hashing their fields
+#: (id(light), id(front), id(back)) -> (light, front, back, what _light_values returns):
+#: snapshots share the LightState and MaterialState objects that did not change, so this
+#: finds the lights of a frame that changed another light's colour without hashing them
 _light_values_cache: dict[tuple[int, int, int], tuple] = {}
 
 
-def _light_values(light: LightState, front: MaterialState, back: MaterialState) -> tuple[list[float], list[float] | None]:
+def _light_values(light: LightState, front: MaterialState,
+                  back: MaterialState) -> tuple[list[float], list[float] | None]:
     """One light's twelve block rows (its six, then the products a_cm a_cli, d_cm d_cli,
     s_cm s_cli for the front and the back material), and its ambient products (front,
     back) when it has no spotlight or attenuation (else None)."""

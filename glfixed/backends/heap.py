@@ -11,8 +11,10 @@ Mesa's own fixed function draws gluSphere in 64 small draws and mostly escapes i
 :func:`keep` sets the thresholds glibc's dynamic policy would reach for allocations of
 32 MiB, from the start: allocations below 32 MiB come from the heap, and the heap is
 trimmed once 64 MiB lie free at its top.  A process keeps at most that much memory it
-freed.  ``GLFIXED_KEEP_HEAP=0`` leaves glibc's defaults alone; other C libraries are
-left alone too.
+freed.  ``GLFIXED_KEEP_HEAP=0`` leaves glibc's defaults alone, and so does a process
+started with thresholds of its own (``MALLOC_TRIM_THRESHOLD_``, ``MALLOC_MMAP_THRESHOLD_``,
+``MALLOC_TOP_PAD_`` or a ``glibc.malloc`` tunable in ``GLIBC_TUNABLES``); other C
+libraries are left alone too.
 """
 
 from __future__ import annotations
@@ -29,6 +31,14 @@ MMAP_THRESHOLD = 32 << 20
 TRIM_THRESHOLD = 2 * MMAP_THRESHOLD
 #: the environment variable that turns this off ("0")
 ENVIRONMENT = "GLFIXED_KEEP_HEAP"
+#: glibc's own environment variables for these thresholds: a process that sets one chose
+MALLOC_VARIABLES = ("MALLOC_TRIM_THRESHOLD_", "MALLOC_MMAP_THRESHOLD_", "MALLOC_TOP_PAD_")
+
+
+def _chosen_by_the_process() -> bool:
+    """Whether the process was started with heap thresholds of its own."""
+    return (any(name in os.environ for name in MALLOC_VARIABLES)
+            or "glibc.malloc." in os.environ.get("GLIBC_TUNABLES", ""))
 
 _kept: bool | None = None  # None: not tried yet in this process
 
@@ -46,15 +56,26 @@ def _mallopt():
         return None
 
 
+def available() -> bool:
+    """Whether this process's C library is glibc (whose thresholds :func:`keep` sets)."""
+    return _mallopt() is not None
+
+
+def kept() -> bool:
+    """Whether :func:`keep` set the thresholds in this process."""
+    return bool(_kept)
+
+
 def keep() -> bool:
     """Fix glibc's thresholds for this process (once); True if they are set."""
     global _kept
     if _kept is None:
         _kept = False
-        if os.environ.get(ENVIRONMENT, "1").strip() != "0":
+        if os.environ.get(ENVIRONMENT, "1").strip() != "0" and not _chosen_by_the_process():
             mallopt = _mallopt()
             if mallopt is not None:
                 mallopt.argtypes = (ctypes.c_int, ctypes.c_int)
                 mallopt.restype = ctypes.c_int
-                _kept = bool(mallopt(M_MMAP_THRESHOLD, MMAP_THRESHOLD)) and bool(mallopt(M_TRIM_THRESHOLD, TRIM_THRESHOLD))
+                _kept = (bool(mallopt(M_MMAP_THRESHOLD, MMAP_THRESHOLD))
+                         and bool(mallopt(M_TRIM_THRESHOLD, TRIM_THRESHOLD)))
     return _kept

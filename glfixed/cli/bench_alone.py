@@ -50,7 +50,7 @@ def _child(side: str, row_index: int, full: bool, seconds: float) -> None:
         elapsed = time.perf_counter() - start
         result = {"fps": count / elapsed, "main_us": (time.thread_time() - main) / count * 1e6,
                   "faults": (resource.getrusage(resource.RUSAGE_SELF).ru_minflt - faults) / count,
-                  "heap_kept": bool(heap._kept)}
+                  "heap_kept": heap.kept()}
     finally:
         scene.close()
     print(json.dumps(result))
