@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import logging
 import multiprocessing
+import os
 from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 
@@ -103,7 +104,18 @@ def test_any_process_pool_executor(tmp_path):
         np.testing.assert_array_equal(np.asarray(Image.open(job.path)), expected(job)[0])
 
 
-def test_dask_cluster_of_two_workers(tmp_path):
+@pytest.fixture
+def environment_restored():
+    """dask's LocalCluster sets variables for its workers in os.environ (OMP_NUM_THREADS,
+    MALLOC_TRIM_THRESHOLD_, ...) and leaves them: every later subprocess of the session
+    would inherit them."""
+    saved = dict(os.environ)
+    yield
+    os.environ.clear()
+    os.environ.update(saved)
+
+
+def test_dask_cluster_of_two_workers(tmp_path, environment_restored):
     from dask.distributed import Client, LocalCluster
 
     jobs = jobs_for(tmp_path, 4)

@@ -24,6 +24,7 @@ def _recording(monkeypatch) -> list[tuple[int, int]]:
     mallopt.restype = None
     monkeypatch.setattr(heap, "_kept", None)
     monkeypatch.setattr(heap, "_mallopt", lambda: mallopt)
+    monkeypatch.setattr(heap, "_startup_environment", lambda: {})
     return calls
 
 
@@ -48,12 +49,47 @@ def test_the_environment_variable_leaves_glibc_alone(monkeypatch):
 
 @pytest.mark.parametrize("name, value", [("MALLOC_TRIM_THRESHOLD_", "131072"),
                                          ("GLIBC_TUNABLES", "glibc.malloc.top_pad=0")])
-def test_thresholds_the_process_chose_are_left_alone(monkeypatch, name, value):
+def test_thresholds_the_process_started_with_are_left_alone(monkeypatch, name, value):
     _clean(monkeypatch)
-    monkeypatch.setenv(name, value)
     calls = _recording(monkeypatch)
+    monkeypatch.setattr(heap, "_startup_environment", lambda: {name: value})
     assert not heap.keep()
     assert calls == []
+
+
+def test_one_sets_them_even_over_the_process_own(monkeypatch):
+    _clean(monkeypatch)
+    monkeypatch.setenv(heap.ENVIRONMENT, "1")
+    calls = _recording(monkeypatch)
+    monkeypatch.setattr(heap, "_startup_environment", lambda: {"MALLOC_TRIM_THRESHOLD_": "65536"})
+    assert heap.keep()
+    assert len(calls) == 2
+
+
+def test_a_variable_set_after_the_start_is_not_the_process_own(monkeypatch):
+    # glibc read its thresholds when the process started: dask's LocalCluster sets
+    # MALLOC_TRIM_THRESHOLD_ in os.environ later, for its workers
+    _clean(monkeypatch)
+    calls = _recording(monkeypatch)
+    monkeypatch.setenv("MALLOC_TRIM_THRESHOLD_", "65536")
+    assert heap.keep()
+    assert len(calls) == 2
+
+
+_STARTUP = """
+import os
+from glfixed.backends import heap
+os.environ.pop("MALLOC_TRIM_THRESHOLD_", None)
+os.environ["MALLOC_TOP_PAD_"] = "0"
+print(sorted(k for k in heap._startup_environment() if k.startswith("MALLOC_")))
+"""
+
+
+def test_the_startup_environment_is_the_one_the_process_started_with():
+    env = {k: v for k, v in os.environ.items() if not k.startswith("MALLOC_")}
+    done = subprocess.run([sys.executable, "-c", _STARTUP], env={**env, "MALLOC_TRIM_THRESHOLD_": "131072"},
+                          capture_output=True, text=True, check=True)
+    assert done.stdout.split() == ["['MALLOC_TRIM_THRESHOLD_']"]
 
 
 def test_another_c_library_is_left_alone(monkeypatch):
@@ -64,18 +100,16 @@ def test_another_c_library_is_left_alone(monkeypatch):
 
 
 _FAULTS = """
-import json, resource, statistics
+import json, resource
 from glfixed.cli.bench import GlfixedScene
 from glfixed.bench_scenes import Case
 scene = GlfixedScene(Case("sphere", "sphere", 1), 512, 512)
 for _ in range(20):
     scene.frame()
-faults = []
+before = resource.getrusage(resource.RUSAGE_SELF).ru_minflt
 for _ in range(60):
-    before = resource.getrusage(resource.RUSAGE_SELF).ru_minflt
     scene.frame()
-    faults.append(resource.getrusage(resource.RUSAGE_SELF).ru_minflt - before)
-print(json.dumps([statistics.median(faults), max(faults)]))
+print(json.dumps((resource.getrusage(resource.RUSAGE_SELF).ru_minflt - before) / 60))
 scene.close()
 """
 
@@ -84,10 +118,10 @@ scene.close()
 @pytest.mark.skipif(not heap.available(), reason="glibc only: another C library keeps its own heap policy")
 def test_a_frame_of_the_sphere_faults_no_pages_in():
     # with glibc's defaults this process faulted about 200 pages (800 KB) in again every
-    # frame: the buffer llvmpipe shades the sphere's vertices into
+    # frame: the buffer llvmpipe shades the sphere's vertices into (and 360-400 started
+    # with MALLOC_TRIM_THRESHOLD_=65536, as a test before it may leave in os.environ)
     env = {k: v for k, v in os.environ.items()
            if k not in (heap.ENVIRONMENT, *heap.MALLOC_VARIABLES, "GLIBC_TUNABLES")}
     done = subprocess.run([sys.executable, "-c", _FAULTS], env=env, capture_output=True, text=True, check=True)
-    # the median frame: the machine itself may fault a process's pages in now and then
-    median, most = json.loads(done.stdout.strip().splitlines()[-1])
-    assert median < 20, f"{median:.0f} page faults in the median frame (the most in one: {most})"
+    faults = json.loads(done.stdout.strip().splitlines()[-1])
+    assert faults < 20, f"{faults:.0f} page faults a frame"

@@ -11,16 +11,20 @@ Mesa's own fixed function draws gluSphere in 64 small draws and mostly escapes i
 :func:`keep` sets the thresholds glibc's dynamic policy would reach for allocations of
 32 MiB, from the start: allocations below 32 MiB come from the heap, and the heap is
 trimmed once 64 MiB lie free at its top.  A process keeps at most that much memory it
-freed.  ``GLFIXED_KEEP_HEAP=0`` leaves glibc's defaults alone, and so does a process
-started with thresholds of its own (``MALLOC_TRIM_THRESHOLD_``, ``MALLOC_MMAP_THRESHOLD_``,
-``MALLOC_TOP_PAD_`` or a ``glibc.malloc`` tunable in ``GLIBC_TUNABLES``); other C
-libraries are left alone too.
+freed.  Other C libraries are left alone.
+
+``GLFIXED_KEEP_HEAP``: ``0`` leaves glibc's thresholds alone; unset, they are left alone
+too where the process was started with thresholds of its own (``MALLOC_TRIM_THRESHOLD_``,
+``MALLOC_MMAP_THRESHOLD_``, ``MALLOC_TOP_PAD_`` or a ``glibc.malloc`` tunable in
+``GLIBC_TUNABLES``; dask starts its workers with ``MALLOC_TRIM_THRESHOLD_=65536``, with
+which the sphere faults 360-400 pages a frame in); ``1`` sets them even then.
 """
 
 from __future__ import annotations
 
 import ctypes
 import os
+from collections.abc import Mapping
 
 #: glibc's ``mallopt`` parameters (malloc.h)
 M_TRIM_THRESHOLD = -1
@@ -29,18 +33,31 @@ M_MMAP_THRESHOLD = -3
 #: the dynamic trim threshold is twice the mmap threshold
 MMAP_THRESHOLD = 32 << 20
 TRIM_THRESHOLD = 2 * MMAP_THRESHOLD
-#: the environment variable that turns this off ("0")
+#: the environment variable: "0" never, "1" always, unset: unless the process chose
 ENVIRONMENT = "GLFIXED_KEEP_HEAP"
-#: glibc's own environment variables for these thresholds: a process that sets one chose
+#: glibc's own environment variables for these thresholds, read when a process starts
 MALLOC_VARIABLES = ("MALLOC_TRIM_THRESHOLD_", "MALLOC_MMAP_THRESHOLD_", "MALLOC_TOP_PAD_")
 
-
-def _chosen_by_the_process() -> bool:
-    """Whether the process was started with heap thresholds of its own."""
-    return (any(name in os.environ for name in MALLOC_VARIABLES)
-            or "glibc.malloc." in os.environ.get("GLIBC_TUNABLES", ""))
-
 _kept: bool | None = None  # None: not tried yet in this process
+
+
+def sets_thresholds(environment: Mapping[str, str]) -> bool:
+    """Whether a process started with ``environment`` has glibc heap thresholds of its own."""
+    return (any(name in environment for name in MALLOC_VARIABLES)
+            or "glibc.malloc." in environment.get("GLIBC_TUNABLES", ""))
+
+
+def _startup_environment() -> Mapping[str, str]:
+    """The environment this process started with, which glibc read (``os.environ`` may have
+    changed since: dask's LocalCluster sets ``MALLOC_TRIM_THRESHOLD_`` in it for its
+    workers); ``os.environ`` where /proc is not there."""
+    try:
+        with open("/proc/self/environ", "rb") as f:
+            entries = f.read().split(b"\0")
+    except OSError:
+        return os.environ
+    pairs = (entry.decode(errors="replace").partition("=") for entry in entries if b"=" in entry)
+    return {name: value for name, _, value in pairs}
 
 
 def _mallopt():
@@ -71,7 +88,8 @@ def keep() -> bool:
     global _kept
     if _kept is None:
         _kept = False
-        if os.environ.get(ENVIRONMENT, "1").strip() != "0" and not _chosen_by_the_process():
+        choice = os.environ.get(ENVIRONMENT, "").strip()
+        if choice == "1" or (choice != "0" and not sets_thresholds(_startup_environment())):
             mallopt = _mallopt()
             if mallopt is not None:
                 mallopt.argtypes = (ctypes.c_int, ctypes.c_int)

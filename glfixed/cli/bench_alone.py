@@ -4,7 +4,8 @@
 them: what one side allocates and frees changes the page faults of the others.  Here
 every round starts one process per side, in an order that turns every round: glfixed,
 glfixed with glibc's default heap thresholds (``GLFIXED_KEEP_HEAP=0``, see
-:mod:`glfixed.backends.heap`) and Mesa's fixed function.  Each process draws
+:mod:`glfixed.backends.heap`) and Mesa's fixed function, each started without the heap
+settings this process's environment may hold.  Each process draws
 ``--seconds`` of frames after a warm-up and reports frames per second, its main thread's
 CPU time per frame and its page faults per frame.  Ratios are medians of the per-round
 ratios, as in ``make bench``.
@@ -56,8 +57,18 @@ def _child(side: str, row_index: int, full: bool, seconds: float) -> None:
     print(json.dumps(result))
 
 
+def _environment(side: str) -> dict[str, str]:
+    """This process's environment without heap settings of its own (glibc's thresholds,
+    ``GLFIXED_KEEP_HEAP``), plus the side's: every side starts from glibc's defaults."""
+    env = {name: value for name, value in os.environ.items()
+           if name not in (*heap.MALLOC_VARIABLES, heap.ENVIRONMENT)}
+    if heap.sets_thresholds(env):  # a glibc.malloc tunable
+        del env["GLIBC_TUNABLES"]
+    return {**env, **SIDES[side]}
+
+
 def _run(side: str, row_index: int, full: bool, seconds: float) -> dict[str, float]:
-    env = dict(os.environ, **SIDES[side])
+    env = _environment(side)
     command = [sys.executable, "-m", "glfixed.cli.bench_alone", "--child", side, str(row_index),
                "--seconds", str(seconds)] + (["--full"] if full else [])
     done = subprocess.run(command, env=env, capture_output=True, text=True, check=False)
