@@ -92,6 +92,13 @@ def test_the_startup_environment_is_the_one_the_process_started_with():
     assert done.stdout.split() == ["['MALLOC_TRIM_THRESHOLD_']"]
 
 
+def test_an_environment_without_settings():
+    env = {"PATH": "/bin", "MALLOC_TOP_PAD_": "0", heap.ENVIRONMENT: "1",
+           "GLIBC_TUNABLES": "glibc.malloc.tcache_count=0"}
+    assert heap.without_settings(env) == {"PATH": "/bin"}
+    assert heap.without_settings({"GLIBC_TUNABLES": "glibc.rtld.nns=2"}) == {"GLIBC_TUNABLES": "glibc.rtld.nns=2"}
+
+
 def test_another_c_library_is_left_alone(monkeypatch):
     _clean(monkeypatch)
     monkeypatch.setattr(heap, "_kept", None)
@@ -120,8 +127,7 @@ def test_a_frame_of_the_sphere_faults_no_pages_in():
     # with glibc's defaults this process faulted about 200 pages (800 KB) in again every
     # frame: the buffer llvmpipe shades the sphere's vertices into (and 360-400 started
     # with MALLOC_TRIM_THRESHOLD_=65536, as a test before it may leave in os.environ)
-    env = {k: v for k, v in os.environ.items()
-           if k not in (heap.ENVIRONMENT, *heap.MALLOC_VARIABLES, "GLIBC_TUNABLES")}
-    done = subprocess.run([sys.executable, "-c", _FAULTS], env=env, capture_output=True, text=True, check=True)
+    done = subprocess.run([sys.executable, "-c", _FAULTS], env=heap.without_settings(os.environ),
+                          capture_output=True, text=True, check=True)
     faults = json.loads(done.stdout.strip().splitlines()[-1])
     assert faults < 20, f"{faults:.0f} page faults a frame"

@@ -47,6 +47,15 @@ def sets_thresholds(environment: Mapping[str, str]) -> bool:
             or "glibc.malloc." in environment.get("GLIBC_TUNABLES", ""))
 
 
+def without_settings(environment: Mapping[str, str]) -> dict[str, str]:
+    """``environment`` without glibc's heap thresholds and ``GLFIXED_KEEP_HEAP``: what a
+    process to be started from glibc's defaults gets."""
+    env = {name: value for name, value in environment.items() if name not in (*MALLOC_VARIABLES, ENVIRONMENT)}
+    if sets_thresholds(env):  # a glibc.malloc tunable
+        del env["GLIBC_TUNABLES"]
+    return env
+
+
 def _startup_environment() -> Mapping[str, str]:
     """The environment this process started with, which glibc read (``os.environ`` may have
     changed since: dask's LocalCluster sets ``MALLOC_TRIM_THRESHOLD_`` in it for its

@@ -57,18 +57,8 @@ def _child(side: str, row_index: int, full: bool, seconds: float) -> None:
     print(json.dumps(result))
 
 
-def _environment(side: str) -> dict[str, str]:
-    """This process's environment without heap settings of its own (glibc's thresholds,
-    ``GLFIXED_KEEP_HEAP``), plus the side's: every side starts from glibc's defaults."""
-    env = {name: value for name, value in os.environ.items()
-           if name not in (*heap.MALLOC_VARIABLES, heap.ENVIRONMENT)}
-    if heap.sets_thresholds(env):  # a glibc.malloc tunable
-        del env["GLIBC_TUNABLES"]
-    return {**env, **SIDES[side]}
-
-
 def _run(side: str, row_index: int, full: bool, seconds: float) -> dict[str, float]:
-    env = _environment(side)
+    env = {**heap.without_settings(os.environ), **SIDES[side]}  # every side from glibc's defaults
     command = [sys.executable, "-m", "glfixed.cli.bench_alone", "--child", side, str(row_index),
                "--seconds", str(seconds)] + (["--full"] if full else [])
     done = subprocess.run(command, env=env, capture_output=True, text=True, check=False)
