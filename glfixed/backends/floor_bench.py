@@ -16,16 +16,16 @@ measured the buffer's format as well as glfixed's overhead.
 
 from __future__ import annotations
 
-import ctypes
 import math
 
 import moderngl
 import numpy as np
 
 from glfixed import shapes, transforms
-from glfixed.backends.gpu_framebuffer import RawGL
+from glfixed.backends.gpu_framebuffer import FramebufferStorage, RawGL
 from glfixed.bench_scenes import EYE_DISTANCE
-from glfixed.constants import GL_SMOOTH
+from glfixed.constants import GL_COLOR_BUFFER_BIT, GL_DEPTH_BUFFER_BIT, GL_SMOOTH, GL_STENCIL_BUFFER_BIT
+from glfixed.frame import FramebufferConfig
 from glfixed.tracker.assembly import assemble
 
 _VERTEX = """
@@ -63,15 +63,18 @@ class FloorSphere:
         self.ctx = moderngl.create_context(standalone=True, backend="egl", require=330)
         self.width, self.height = width, height
         ctx = self.ctx
-        self.color = ctx.renderbuffer((width, height), components=4, dtype="f1")
         self.gl: RawGL | None = None
-        self.depth = None
-        if stencil:  # moderngl 5 makes no packed depth-stencil renderbuffer: GL's own calls
+        self.storage: FramebufferStorage | None = None
+        self.buffers: tuple = ()  # moderngl's own, without stencil
+        if stencil:  # glfixed's default buffers, made as its GPU backend makes them
             self.gl = RawGL(ctx)
-            self.fbo, self._names = _depth_stencil_framebuffer(self.gl, ctx, self.color, width, height)
+            self.storage = FramebufferStorage(self.gl, FramebufferConfig(), width, height, 0)
+            self.fbo = ctx.detect_framebuffer(self.storage.glo)
         else:
-            self.depth = ctx.depth_renderbuffer((width, height))
-            self.fbo = ctx.framebuffer(color_attachments=[self.color], depth_attachment=self.depth)
+            color = ctx.renderbuffer((width, height), components=4, dtype="f1")
+            depth = ctx.depth_renderbuffer((width, height))
+            self.fbo = ctx.framebuffer(color_attachments=[color], depth_attachment=depth)
+            self.buffers = (self.fbo, color, depth)
         self.program = ctx.program(vertex_shader=_VERTEX, fragment_shader=_FRAGMENT)
         half = math.tan(math.radians(30.0) / 2)
         aspect = width / height
@@ -96,7 +99,7 @@ class FloorSphere:
             gl.glClearColor(0.0, 0.0, 0.0, 1.0)
             gl.glClearDepth(1.0)
             gl.glClearStencil(0)
-            gl.glClear(_COLOR_BUFFER_BIT | _DEPTH_BUFFER_BIT | _STENCIL_BUFFER_BIT)
+            gl.glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT)
         else:
             fbo.clear(0.0, 0.0, 0.0, 1.0, depth=1.0)
         self.vao.render(moderngl.TRIANGLES, vertices=self.count)
@@ -109,35 +112,8 @@ class FloorSphere:
 
     def close(self) -> None:
         self.ctx.__enter__()
-        owned = (self.fbo, self.depth) if self.gl is None else ()  # a detected framebuffer: GL's names below
-        for obj in (self.vao, self.vbo, self.ibo, self.program, self.color, *owned):
+        for obj in (self.vao, self.vbo, self.ibo, self.program, *self.buffers):
             obj.release()
-        if self.gl is not None:
-            framebuffer, renderbuffer = self._names
-            self.gl.glDeleteFramebuffers(1, (ctypes.c_uint * 1)(framebuffer))
-            self.gl.glDeleteRenderbuffers(1, (ctypes.c_uint * 1)(renderbuffer))
+        if self.storage is not None:
+            self.storage.release()
         self.ctx.release()
-
-
-_COLOR_BUFFER_BIT, _DEPTH_BUFFER_BIT, _STENCIL_BUFFER_BIT = 0x4000, 0x0100, 0x0400
-_FRAMEBUFFER, _RENDERBUFFER, _FRAMEBUFFER_COMPLETE = 0x8D40, 0x8D41, 0x8CD5
-_COLOR_ATTACHMENT0, _DEPTH_STENCIL_ATTACHMENT, _DEPTH24_STENCIL8 = 0x8CE0, 0x821A, 0x88F0
-
-
-def _depth_stencil_framebuffer(gl: RawGL, ctx: moderngl.Context, color: moderngl.Renderbuffer, width: int,
-                               height: int) -> tuple[moderngl.Framebuffer, tuple[int, int]]:
-    """A framebuffer of ``color`` and a new DEPTH24_STENCIL8 renderbuffer, wrapped for
-    moderngl; and the GL names of the framebuffer and the renderbuffer (to delete)."""
-    names = (ctypes.c_uint * 1)()
-    gl.glGenRenderbuffers(1, names)
-    renderbuffer = names[0]
-    gl.glBindRenderbuffer(_RENDERBUFFER, renderbuffer)
-    gl.glRenderbufferStorageMultisample(_RENDERBUFFER, 0, _DEPTH24_STENCIL8, width, height)
-    gl.glGenFramebuffers(1, names)
-    framebuffer = names[0]
-    gl.glBindFramebuffer(_FRAMEBUFFER, framebuffer)
-    gl.glFramebufferRenderbuffer(_FRAMEBUFFER, _COLOR_ATTACHMENT0, _RENDERBUFFER, color.glo)
-    gl.glFramebufferRenderbuffer(_FRAMEBUFFER, _DEPTH_STENCIL_ATTACHMENT, _RENDERBUFFER, renderbuffer)
-    if gl.glCheckFramebufferStatus(_FRAMEBUFFER) != _FRAMEBUFFER_COMPLETE:
-        raise RuntimeError("the floor's depth-stencil framebuffer is incomplete")
-    return ctx.detect_framebuffer(framebuffer), (framebuffer, renderbuffer)

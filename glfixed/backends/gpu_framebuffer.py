@@ -138,8 +138,9 @@ def both_buffers(state: RenderState) -> bool:
     return state.draw_buffers is not None and len(state.draw_buffers) == 2
 
 
-class _Storage:
-    """One set of renderbuffers in one framebuffer object (the drawn one or its resolve twin)."""
+class FramebufferStorage:
+    """One set of renderbuffers in one framebuffer object (the drawn one or its resolve twin),
+    the buffers ``config`` names; ``glo`` is the framebuffer's GL name."""
 
     def __init__(self, gl: RawGL, config: FramebufferConfig, width: int, height: int, samples: int) -> None:
         self.gl = gl
@@ -186,8 +187,8 @@ class GpuFramebuffer:
         self.config = config
         self.width, self.height = int(width), int(height)
         self.external = external
-        self._storage: _Storage | None = None
-        self._resolve: _Storage | None = None
+        self._storage: FramebufferStorage | None = None
+        self._resolve: FramebufferStorage | None = None
         #: what was last set through :meth:`_set` / :meth:`_cap` (key -> arguments)
         self._shadow: dict[object, object] = {}
         self._state_calls: dict[RenderState, tuple] = {}  # a state's calls, for :meth:`apply`
@@ -200,9 +201,9 @@ class GpuFramebuffer:
         if external is not None:
             self.fbo = external
             return
-        self._storage = _Storage(self.gl, config, self.width, self.height, config.samples)
+        self._storage = FramebufferStorage(self.gl, config, self.width, self.height, config.samples)
         if config.samples:
-            self._resolve = _Storage(self.gl, config, self.width, self.height, 0)
+            self._resolve = FramebufferStorage(self.gl, config, self.width, self.height, 0)
         self.fbo = ctx.detect_framebuffer(self._storage.glo)
         self._resolve_fbo = ctx.detect_framebuffer(self._resolve.glo) if self._resolve else None
         if config.depth_bits != 32 and (config.depth_bits or config.stencil_bits):

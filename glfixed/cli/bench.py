@@ -25,6 +25,7 @@ It prints figures and whether each target is met; it never fails on them.
 from __future__ import annotations
 
 import argparse
+import functools
 import os
 import statistics
 import time
@@ -269,17 +270,16 @@ def run_row(row: Row, seconds: float, rounds: int) -> list[str]:
 
     ours = GlfixedScene(row.case, SIZE, SIZE)
     mesa = MesaScene(row.case, SIZE, SIZE)
-    floor = FloorSphere(SIZE, SIZE) if row.floor else None
-    depth_only = FloorSphere(SIZE, SIZE, stencil=False) if row.floor else None
+    # the floor on glfixed's buffers (the target), and on a depth-only buffer (no target)
+    floors = (FloorSphere(SIZE, SIZE), FloorSphere(SIZE, SIZE, stencil=False)) if row.floor else ()
     lines = []
     try:
         agree = images_agree(ours, mesa) if row.agree else "n/a"
         for readback in READBACKS:
             full = readback == "full"
             sides = {"glfixed": lambda: ours.frame(full), "mesa": lambda: mesa.frame(full)}
-            if floor is not None and depth_only is not None:
-                sides["floor"] = lambda: floor.frame(full)
-                sides["depth only"] = lambda: depth_only.frame(full)
+            for name, program in zip(("floor", "depth only"), floors):
+                sides[name] = functools.partial(program.frame, full)
             cpu: dict[str, list[float]] = {}
             rates = alternate(sides, seconds, rounds, cpu=cpu)
             target_value = row.target_1x1 if readback == "1x1" else row.target_full
@@ -288,7 +288,7 @@ def run_row(row: Row, seconds: float, rounds: int) -> list[str]:
             lines.append(_line(row.case.name, readback, statistics.median(rates["glfixed"]),
                                statistics.median(rates["mesa"]), value, agree, _verdict(target, value),
                                ratio(cpu["glfixed"], cpu["mesa"]), quartiles(rates["glfixed"], rates["mesa"])))
-            if floor is not None:
+            if floors:
                 to_floor = ratio(rates["glfixed"], rates["floor"])
                 floor_target = Target(f"glfixed/floor {to_floor:.2f} (cpu {ratio(cpu['glfixed'], cpu['floor']):.2f})"
                                       f" >= {FLOOR_TARGET:.2f}", at_least=FLOOR_TARGET)
@@ -305,9 +305,8 @@ def run_row(row: Row, seconds: float, rounds: int) -> list[str]:
     finally:
         ours.close()
         mesa.close()
-        for program in (floor, depth_only):
-            if program is not None:
-                program.close()
+        for program in floors:
+            program.close()
     return lines
 
 
