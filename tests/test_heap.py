@@ -3,7 +3,6 @@ per-draw vertex buffers are not given back to the kernel and faulted in again ev
 
 from __future__ import annotations
 
-import json
 import os
 import subprocess
 import sys
@@ -11,6 +10,9 @@ import sys
 import pytest
 
 from glfixed.backends import heap
+from glfixed.bench_scenes import Case
+from glfixed.cli.bench import ROWS
+from glfixed.cli.bench_alone import run_alone
 
 
 def _recording(monkeypatch) -> list[tuple[int, int]]:
@@ -20,8 +22,6 @@ def _recording(monkeypatch) -> list[tuple[int, int]]:
         calls.append((param, value))
         return 1
 
-    mallopt.argtypes = None
-    mallopt.restype = None
     monkeypatch.setattr(heap, "_kept", None)
     monkeypatch.setattr(heap, "_mallopt", lambda: mallopt)
     monkeypatch.setattr(heap, "_startup_environment", lambda: {})
@@ -86,8 +86,8 @@ print(sorted(k for k in heap._startup_environment() if k.startswith("MALLOC_")))
 
 
 def test_the_startup_environment_is_the_one_the_process_started_with():
-    env = {k: v for k, v in os.environ.items() if not k.startswith("MALLOC_")}
-    done = subprocess.run([sys.executable, "-c", _STARTUP], env={**env, "MALLOC_TRIM_THRESHOLD_": "131072"},
+    env = {**heap.without_settings(os.environ), "MALLOC_TRIM_THRESHOLD_": "131072"}
+    done = subprocess.run([sys.executable, "-c", _STARTUP], env=env,
                           capture_output=True, text=True, check=True)
     assert done.stdout.split() == ["['MALLOC_TRIM_THRESHOLD_']"]
 
@@ -106,28 +106,14 @@ def test_another_c_library_is_left_alone(monkeypatch):
     assert not heap.keep()
 
 
-_FAULTS = """
-import json, resource
-from glfixed.cli.bench import GlfixedScene
-from glfixed.bench_scenes import Case
-scene = GlfixedScene(Case("sphere", "sphere", 1), 512, 512)
-for _ in range(20):
-    scene.frame()
-before = resource.getrusage(resource.RUSAGE_SELF).ru_minflt
-for _ in range(60):
-    scene.frame()
-print(json.dumps((resource.getrusage(resource.RUSAGE_SELF).ru_minflt - before) / 60))
-scene.close()
-"""
-
-
 @pytest.mark.needs("egl")
 @pytest.mark.skipif(not heap.available(), reason="glibc only: another C library keeps its own heap policy")
 def test_a_frame_of_the_sphere_faults_no_pages_in():
     # with glibc's defaults this process faulted about 200 pages (800 KB) in again every
     # frame: the buffer llvmpipe shades the sphere's vertices into (and 360-400 started
-    # with MALLOC_TRIM_THRESHOLD_=65536, as a test before it may leave in os.environ)
-    done = subprocess.run([sys.executable, "-c", _FAULTS], env=heap.without_settings(os.environ),
-                          capture_output=True, text=True, check=True)
-    faults = json.loads(done.stdout.strip().splitlines()[-1])
-    assert faults < 20, f"{faults:.0f} page faults a frame"
+    # with MALLOC_TRIM_THRESHOLD_=65536, as a test before it may leave in os.environ;
+    # run_alone starts the process without such settings)
+    row = next(i for i, r in enumerate(ROWS) if r.case == Case(r.case.name, "sphere", 1))
+    result = run_alone("glfixed", row, seconds=0.3)
+    assert result["heap_kept"]
+    assert result["faults"] < 20, f"{result['faults']:.0f} page faults a frame"

@@ -57,7 +57,9 @@ def _child(side: str, row_index: int, full: bool, seconds: float) -> None:
     print(json.dumps(result))
 
 
-def _run(side: str, row_index: int, full: bool, seconds: float) -> dict[str, float]:
+def run_alone(side: str, row_index: int, full: bool = False, seconds: float = 1.0) -> dict[str, float]:
+    """One side of ``ROWS[row_index]`` in a process of its own: its fps, main thread's time
+    per frame (us), page faults per frame and whether glfixed kept the heap."""
     env = {**heap.without_settings(os.environ), **SIDES[side]}  # every side from glibc's defaults
     command = [sys.executable, "-m", "glfixed.cli.bench_alone", "--child", side, str(row_index),
                "--seconds", str(seconds)] + (["--full"] if full else [])
@@ -92,7 +94,7 @@ def main(argv: list[str] | None = None) -> dict[str, dict[str, list[dict[str, fl
         for r in range(args.rounds):
             order = names[r % len(names):] + names[:r % len(names)]
             for name in order:
-                results[name].append(_run(name, index, args.full, args.seconds))
+                results[name].append(run_alone(name, index, args.full, args.seconds))
         table[row.case.name] = results
         mesa = [x["fps"] for x in results["Mesa FF"]]
         for name in names:
