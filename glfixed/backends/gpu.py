@@ -259,7 +259,6 @@ def _light_values(light: LightState, front: MaterialState,
     return rows, ambient
 
 
-@functools.lru_cache(maxsize=64)
 def _light_rows(light: LightState) -> tuple[tuple[float, ...], ...]:
     """The first six FixedState rows of one light: position (a directional light's
     normalised direction), spot direction and cutoff, attenuation, its three colours."""
